@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(verletbox VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VERLETBOX_WERROR "Treat warnings as errors" OFF)
+option(VERLETBOX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VERLETBOX_TESTS "Build the test suite" ON)
+
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+find_package(fmt 9 REQUIRED)
+
+# Warnings and floating-point rules for our own targets only (never for dependencies).
+# -ffp-contract=off: no fused multiply-add, so results do not depend on what the
+# compiler chose to fuse; part of the determinism contract.
+add_library(verletbox_flags INTERFACE)
+target_compile_options(verletbox_flags INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -ffp-contract=off
+  $<$<BOOL:${VERLETBOX_WERROR}>:-Werror>)
+if(VERLETBOX_SANITIZE)
+  target_compile_options(verletbox_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=undefined)
+  target_link_options(verletbox_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_library(verletbox_lib STATIC
+  src/atomic_file.cpp
+  src/advisories.cpp
+  src/forces.cpp
+  src/integrators.cpp
+  src/pendulum.cpp
+  src/scene_fields.cpp
+  src/scene_load.cpp
+  src/simulation.cpp
+  src/world.cpp
+)
+target_include_directories(verletbox_lib PUBLIC src)
+target_link_libraries(verletbox_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt PRIVATE verletbox_flags)
+
+add_executable(verletbox src/cli/main.cpp)
+target_link_libraries(verletbox PRIVATE verletbox_lib CLI11::CLI11 verletbox_flags)
+
+if(VERLETBOX_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

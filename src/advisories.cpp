@@ -1,0 +1,114 @@
+#include "advisories.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace vbx {
+
+double stiffest_omega(const Scene& s) {
+    // Row sums of |M⁻¹K| for the linearised springs: a particle's own springs on the diagonal,
+    // the same stiffness again off the diagonal for each moving partner.
+    const std::size_t n = s.particles.size();
+    std::vector<double> row(n, 0.0);
+    for (const AnchorSpring& a : s.forces.anchors) row[a.particle] += a.ks;
+    for (const Spring& sp : s.forces.springs) {
+        const bool a_moves = !s.particles[sp.a].fixed, b_moves = !s.particles[sp.b].fixed;
+        row[sp.a] += sp.ks * (b_moves ? 2.0 : 1.0);
+        row[sp.b] += sp.ks * (a_moves ? 2.0 : 1.0);
+    }
+    double w2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!s.particles[i].fixed) w2 = std::max(w2, row[i] / s.particles[i].mass);
+    return std::sqrt(w2);
+}
+
+double fastest_travel_per_radius(const Scene& s) {
+    const double g = s.forces.gravity ? length(*s.forces.gravity) : 0.0;
+    double worst = 0.0;
+    for (const ParticleDef& p : s.particles) {
+        if (p.fixed) continue;
+        const double v = std::sqrt(dot(p.velocity, p.velocity) + 2.0 * g * s.height);
+        worst = std::max(worst, v * s.h / p.radius);
+    }
+    return worst;
+}
+
+std::vector<std::string> describe(const Scene& s) {
+    std::vector<std::string> out;
+    const IntegratorSettings& in = s.integrator;
+    std::string method = fmt::format("integrator: {}", method_name(in.method));
+    if (in.method == Method::verlet || in.method == Method::verlet_backward || in.method == Method::verlet_pc ||
+        in.method == Method::verlet_viscous)
+        method += fmt::format(" (start: {})", verlet_start_name(in.start));
+    if (in.method == Method::verlet_viscous) method += fmt::format(", delta = {:g} (gamma = {:g}/s)", in.delta, in.delta / s.h);
+    out.push_back(method);
+    out.push_back(fmt::format("time: h = {:g} s, {} steps to {:g} s, {} substep(s) per frame ({:g} frames/s)", s.h,
+                              s.steps(), s.duration, s.substeps, 1.0 / s.frame_interval()));
+    if (s.pendulum) {
+        const PendulumDef& p = *s.pendulum;
+        out.push_back(fmt::format("pendulum: 1-DOF angle system, l = {:g} m, g = {:g} m/s^2, theta0 = {:g} deg, "
+                                  "w0 = {:g} rad/s",
+                                  p.length, p.g, p.theta0 * 180.0 / 3.141592653589793, p.omega0));
+        out.push_back("velocity needed by forces: no");
+        return out;
+    }
+    const auto statics = std::count_if(s.particles.begin(), s.particles.end(), [](auto& p) { return p.fixed; });
+    out.push_back(fmt::format("world: {:g} x {:g} m; particles: {} ({} static)", s.width, s.height,
+                              s.particles.size(), statics));
+    const ForceSet& f = s.forces;
+    std::vector<std::string> names;
+    if (f.gravity) names.push_back(fmt::format("gravity ({:g}, {:g}) m/s^2", f.gravity->x, f.gravity->y));
+    for (const Wind& w : f.winds) names.push_back(fmt::format("wind ({})", wind_field_name(w.field)));
+    if (f.drag) names.push_back(fmt::format("drag (k = {:g}, n = {:g})", f.drag->k, f.drag->n));
+    if (f.viscosity) names.push_back(fmt::format("viscosity (c = {:g})", *f.viscosity));
+    if (!f.anchors.empty()) names.push_back(fmt::format("{} anchor spring(s)", f.anchors.size()));
+    if (!f.springs.empty()) names.push_back(fmt::format("{} particle spring(s)", f.springs.size()));
+    out.push_back("forces: " + (names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", "))));
+    out.push_back(fmt::format("velocity needed by forces: {}", f.needs_velocity() ? "yes" : "no"));
+    return out;
+}
+
+std::vector<Advisory> advisories(const Scene& s) {
+    std::vector<Advisory> out;
+    const Method m = s.integrator.method;
+    const double limit = stability_limit(m);
+    auto oscillator = [&](const char* what, double omega) {
+        const double hw = s.h * omega;
+        if (m == Method::euler) {
+            // Euler multiplies an undamped oscillator's energy by (1 + h²ω²) every step.
+            const double growth = std::pow(1.0 + hw * hw, static_cast<double>(s.steps()));
+            out.push_back({fmt::format("{}: h*omega = {:.4g}; euler has no stable step for oscillation: energy grows "
+                                       "by (1 + h^2 omega^2) per step, x{:.3g} over the run",
+                                       what, hw, growth),
+                           growth > 1.1});
+        } else {
+            out.push_back({fmt::format("{}: h*omega = {:.4g} (stable below {:.4g} for {})", what, hw, limit,
+                                       method_name(m)),
+                           hw >= limit});
+        }
+    };
+    if (s.pendulum) {
+        oscillator("pendulum (small-angle)", std::sqrt(s.pendulum->g / s.pendulum->length));
+        return out;
+    }
+    if (const double w = stiffest_omega(s); w > 0.0) oscillator("stiffest spring", w);
+    if (const double travel = fastest_travel_per_radius(s); travel > 0.0)
+        // Travel beyond a radius per step lets circles pass through each other; without a
+        // collision stage nothing collides, so it is information, not a warning.
+        out.push_back({fmt::format("fastest circle: up to {:.3g} radius per step (sqrt(v0^2 + 2|g|H) h / r); "
+                                   "no collisions are declared, so nothing can tunnel",
+                                   travel),
+                       false});
+    // Linear drag c/m acts like y' = -(c/m) y: explicit steps need h c/m < 2.
+    if (s.forces.viscosity) {
+        double worst = 0.0;
+        for (const ParticleDef& p : s.particles)
+            if (!p.fixed) worst = std::max(worst, s.h * *s.forces.viscosity / p.mass);
+        out.push_back({fmt::format("viscosity: h*c/m = {:.3g} (explicit steps need < 2)", worst), worst >= 2.0});
+    }
+    return out;
+}
+
+} // namespace vbx

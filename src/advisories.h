@@ -1,0 +1,28 @@
+#pragma once
+// What a scene models and where its step is at risk (MISSION §11): the text of `verletbox check`
+// and the warnings `run` prints before it starts.
+#include <string>
+#include <vector>
+
+#include "scene.h"
+
+namespace vbx {
+
+struct Advisory {
+    std::string text;
+    bool warning = false; // true: the step is likely unstable or too long for the scene
+};
+
+/// Upper bound on the highest angular frequency of the scene's springs, rad/s (Gershgorin's
+/// bound on M⁻¹K, exact for one spring and for two equal masses); 0 without springs.
+double stiffest_omega(const Scene& scene);
+/// Fastest travel per step of any moving circle, as a fraction of its radius: speed bound
+/// √(v₀² + 2|g|H) (falling the window height H) times h, over r.
+double fastest_travel_per_radius(const Scene& scene);
+
+/// Lines describing what the scene models (integrator, forces, velocity needs, sizes).
+std::vector<std::string> describe(const Scene& scene);
+/// Stability advisories; those with `warning` set are printed by `run` too.
+std::vector<Advisory> advisories(const Scene& scene);
+
+} // namespace vbx

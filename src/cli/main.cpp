@@ -1,0 +1,112 @@
+// verletbox: the command line. All behaviour lives in the library; this file parses flags,
+// calls it, and maps outcomes to exit codes: 0 success, 1 I/O failure, 2 bad scene or usage,
+// 3 the run became non-finite.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "advisories.h"
+#include "atomic_file.h"
+#include "errors.h"
+#include "scene_load.h"
+#include "simulation.h"
+
+namespace {
+
+constexpr int kExitIo = 1;
+constexpr int kExitScene = 2;
+constexpr int kExitRun = 3;
+
+int check(const std::string& path) {
+    const vbx::Scene scene = vbx::load_scene_file(path);
+    fmt::print("{}: ok\n", path);
+    for (const std::string& line : vbx::describe(scene)) fmt::print("  {}\n", line);
+    for (const vbx::Advisory& a : vbx::advisories(scene))
+        fmt::print("  {}{}\n", a.warning ? "WARNING: " : "", a.text);
+    return 0;
+}
+
+struct RunArgs {
+    std::string scene, state_csv, summary_json;
+    std::optional<double> duration;
+    bool quiet = false;
+};
+
+int run(const RunArgs& args) {
+    const vbx::Scene scene = vbx::load_scene_file(args.scene);
+    if (args.duration && !(std::isfinite(*args.duration) && *args.duration > 0.0)) {
+        fmt::print(stderr, "verletbox: --duration must be a positive number of seconds\n");
+        return kExitScene;
+    }
+    for (const vbx::Advisory& a : vbx::advisories(scene))
+        if (a.warning) fmt::print(stderr, "{}: warning: {}\n", args.scene, a.text);
+
+    vbx::RunOptions options;
+    options.duration = args.duration;
+    options.state_csv = args.state_csv;
+    options.progress = !args.quiet && ::isatty(STDERR_FILENO);
+    const vbx::RunSummary summary = vbx::run_scene(scene, options);
+
+    const std::string json = vbx::summary_json(summary);
+    if (args.summary_json == "-") {
+        fmt::print("{}", json);
+    } else if (!args.summary_json.empty()) {
+        vbx::AtomicFile out(args.summary_json);
+        out.stream() << json;
+        out.commit();
+    }
+    if (!args.quiet && args.summary_json != "-")
+        fmt::print("{}: {} steps to t = {:g} s, energy {:.6g} -> {:.6g} J, state {}\n", args.scene, summary.steps,
+                   summary.final_time, summary.energy_initial, summary.energy_final, summary.state_hash);
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"verletbox: a headless 2D circle-collision sandbox"};
+    app.require_subcommand(1);
+
+    std::string check_path;
+    auto* check_cmd = app.add_subcommand("check", "Validate a scene and print what it models");
+    check_cmd->add_option("scene", check_path, "Scene file (TOML)")->required();
+
+    RunArgs run_args;
+    auto* run_cmd = app.add_subcommand("run", "Run a scene");
+    run_cmd->add_option("scene", run_args.scene, "Scene file (TOML)")->required();
+    run_cmd->add_option("--state-csv", run_args.state_csv, "Write t,id,x,y,vx,vy per particle per frame");
+    run_cmd->add_option("--summary-json", run_args.summary_json, "Write the run summary as JSON ('-': stdout)");
+    run_cmd->add_option("--duration", run_args.duration, "Override the scene's duration, s");
+    run_cmd->add_flag("--quiet,-q", run_args.quiet, "No progress line and no closing summary line");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return kExitScene;
+    }
+
+    try {
+        if (*check_cmd) return check(check_path);
+        if (*run_cmd) return run(run_args);
+    } catch (const vbx::SceneError& e) {
+        fmt::print(stderr, "{}\n", e.what());
+        return kExitScene;
+    } catch (const vbx::RunError& e) {
+        fmt::print(stderr, "{}: run stopped: {}\n", run_args.scene, e.what());
+        return kExitRun;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "verletbox: {}\n", e.what());
+        return kExitIo;
+    }
+    return kExitScene;
+}

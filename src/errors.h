@@ -1,0 +1,30 @@
+#pragma once
+// The two ways a run refuses to go on: a scene that is wrong, and a state that went bad.
+#include <stdexcept>
+#include <string>
+
+namespace vbx {
+
+/// A scene file problem, located: "file:line:col: key: what is wrong". Exit code 2.
+class SceneError : public std::runtime_error {
+public:
+    SceneError(const std::string& file, int line, int column, const std::string& key,
+               const std::string& what)
+        : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+                             key + ": " + what),
+          key_(key), line_(line) {}
+    const std::string& key() const { return key_; }
+    int line() const { return line_; }
+
+private:
+    std::string key_;
+    int line_;
+};
+
+/// The simulation produced a non-finite value (step and particle named). Exit code 3.
+class RunError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+} // namespace vbx

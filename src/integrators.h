@@ -1,0 +1,286 @@
+#pragma once
+// Time integrators of MISSION §1, written once for any system of generalised coordinates q
+// (the particle world's 2N coordinates, the pendulum's one angle) with q'' = A(t, q, q').
+//
+// A System provides
+//     void acceleration(double t, std::span<const double> q, std::span<const double> v,
+//                       std::span<double> a);
+// `v` is empty when the system's forces do not use velocity and the method has none to give.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace vbx {
+
+enum class Method {
+    euler,           // s_{i+1} = s_i + h s'(t_i, s_i)                                   order 1
+    verlet,          // x_{i+1} = 2x_i - x_{i-1} + h² A(t_i, x_i)                        order 2
+    verlet_backward, // v_i = (x_i - x_{i-1})/h, then the Verlet rule with A(t_i,x_i,v_i) order 1 in v
+    verlet_pc,       // predict v with a backward difference, correct with a central one order 2
+    verlet_viscous,  // x_{i+1} = x_i + (1-δ)(x_i - x_{i-1}) + h² A                      drag γ = δ/h
+    leapfrog,        // v_{i+½} = v_{i-½} + h A(t_i,x_i); x_{i+1} = x_i + h v_{i+½}       order 2
+    staggered,       // "método intercalado": explicit midpoint on half steps of h/2      order 2
+    rk4,             // classical Runge–Kutta, reference                                 order 4
+    velocity_verlet, // x += h v + h²/2 a; v += h/2 (a + a_new), reference               order 2
+};
+
+/// How the Verlet family makes x_1 from x_0 and v_0.
+enum class VerletStart {
+    slides,       // x_1 = x_0 + h v_0: first order (the projectile error is exactly g h t / 2)
+    second_order, // x_1 = x_0 + h v_0 + (h²/2) A(0, x_0, v_0)
+};
+
+struct IntegratorSettings {
+    Method method = Method::verlet;
+    VerletStart start = VerletStart::second_order;
+    double delta = 0.0;           // verlet-viscous: δ per step (dimensionless)
+    bool velocity_forces = false; // does A depend on v? (decided by the declared forces)
+};
+
+std::string_view method_name(Method m);
+std::optional<Method> method_from_name(std::string_view name);
+/// All methods, in the order of the table in MISSION §1.
+std::span<const Method> all_methods();
+/// Global order of accuracy in x on a smooth problem the method suits.
+int method_order(Method m);
+/// Whether the method has a velocity to give velocity-dependent forces.
+bool accepts_velocity_forces(Method m);
+/// Force evaluations per step once started.
+int evals_per_step(Method m);
+/// Largest stable h·ω on x'' = -ω² x (0 where no step is stable, as for Euler).
+double stability_limit(Method m);
+std::optional<VerletStart> verlet_start_from_name(std::string_view name);
+std::string_view verlet_start_name(VerletStart s);
+
+/// The integrator's memory of the past: what each method needs, nothing it does not.
+struct IntegratorState {
+    double t = 0.0;
+    std::int64_t step = 0;
+    std::vector<double> x;      // q at t
+    std::vector<double> v;      // q' at t where the method carries it (see velocity_is_state)
+    std::vector<double> x_prev; // Verlet family: q at t - h; staggered: q at t - h/2
+    std::vector<double> v_prev; // staggered: q' at t - h/2; leapfrog: q' at t - h/2
+    std::vector<double> a, tmp_x, tmp_v, sum_x, sum_v; // scratch, sized once
+    bool a_valid = false;       // velocity Verlet: `a` holds A(t, x, v)
+    std::int64_t force_evals = 0;
+
+    explicit IntegratorState(std::size_t dof = 0);
+    std::size_t dof() const { return x.size(); }
+    /// Positions changed outside the integrator (collisions): drop cached accelerations.
+    void positions_changed() { a_valid = false; }
+};
+
+/// True when `v` is part of the method's state at t; false for the Verlet family and leapfrog,
+/// whose velocity at t is reconstructed by sync_velocity().
+bool velocity_is_state(Method m);
+
+// ---------------------------------------------------------------------------------------------
+
+namespace detail {
+template <class System>
+void eval(System& sys, IntegratorState& st, double t, std::span<const double> x,
+          std::span<const double> v, std::span<double> a) {
+    sys.acceleration(t, x, v, a);
+    ++st.force_evals;
+}
+
+// x_1 from x_0, v_0: the start every member of the Verlet family shares.
+template <class System>
+void verlet_start(const IntegratorSettings& s, double h, System& sys, IntegratorState& st) {
+    const std::size_t n = st.dof();
+    st.x_prev = st.x;
+    if (s.start == VerletStart::slides) {
+        for (std::size_t i = 0; i < n; ++i) st.x[i] += h * st.v[i];
+        return;
+    }
+    eval(sys, st, st.t, st.x, st.v, st.a);
+    for (std::size_t i = 0; i < n; ++i) st.x[i] += h * st.v[i] + 0.5 * h * h * st.a[i];
+}
+
+// x_{i+1} = x_i + (1 - δ)(x_i - x_{i-1}) + h² a; δ = 0 is plain Verlet (the Taylor sum gives
+// the minus sign in 2x_i - x_{i-1}; the slide's "+" is a typo).
+inline void verlet_update(IntegratorState& st, double h, double delta) {
+    const double keep = 1.0 - delta;
+    for (std::size_t i = 0; i < st.dof(); ++i) {
+        const double next = st.x[i] + keep * (st.x[i] - st.x_prev[i]) + h * h * st.a[i];
+        st.x_prev[i] = st.x[i];
+        st.x[i] = next;
+    }
+}
+
+inline void backward_velocity(IntegratorState& st, double h, std::vector<double>& out) {
+    for (std::size_t i = 0; i < st.dof(); ++i) out[i] = (st.x[i] - st.x_prev[i]) / h;
+}
+} // namespace detail
+
+/// Advance the state by one step h.
+template <class System>
+void step(const IntegratorSettings& s, double h, System& sys, IntegratorState& st) {
+    using detail::eval;
+    const std::size_t n = st.dof();
+    const bool first = st.step == 0;
+    const std::span<const double> none;
+
+    switch (s.method) {
+    case Method::euler:
+        eval(sys, st, st.t, st.x, st.v, st.a);
+        for (std::size_t i = 0; i < n; ++i) {
+            st.x[i] += h * st.v[i];
+            st.v[i] += h * st.a[i];
+        }
+        break;
+
+    case Method::verlet:
+    case Method::verlet_viscous:
+        if (first) {
+            detail::verlet_start(s, h, sys, st);
+            break;
+        }
+        eval(sys, st, st.t, st.x, none, st.a);
+        detail::verlet_update(st, h, s.method == Method::verlet_viscous ? s.delta : 0.0);
+        break;
+
+    case Method::verlet_backward:
+        if (first) {
+            detail::verlet_start(s, h, sys, st);
+            break;
+        }
+        if (s.velocity_forces) detail::backward_velocity(st, h, st.v);
+        eval(sys, st, st.t, st.x, s.velocity_forces ? std::span<const double>(st.v) : none, st.a);
+        detail::verlet_update(st, h, 0.0);
+        break;
+
+    case Method::verlet_pc:
+        if (first) {
+            detail::verlet_start(s, h, sys, st);
+            break;
+        }
+        if (s.velocity_forces) {
+            // Predict: v̄_i = (x_i - x_{i-1})/h, x̄_{i+1} = 2x_i - x_{i-1} + h² A(t_i, x_i, v̄_i).
+            detail::backward_velocity(st, h, st.tmp_v);
+            eval(sys, st, st.t, st.x, st.tmp_v, st.a);
+            // Correct: v_i = (x̄_{i+1} - x_{i-1}) / 2h, which is (x_i - x_{i-1})/h + (h/2) a.
+            for (std::size_t i = 0; i < n; ++i) {
+                const double predicted = 2.0 * st.x[i] - st.x_prev[i] + h * h * st.a[i];
+                st.v[i] = (predicted - st.x_prev[i]) / (2.0 * h);
+            }
+            eval(sys, st, st.t, st.x, st.v, st.a);
+        } else {
+            eval(sys, st, st.t, st.x, none, st.a); // no force uses v: nothing to predict
+        }
+        detail::verlet_update(st, h, 0.0);
+        break;
+
+    case Method::leapfrog:
+        // v_prev holds v_{i-½}; the first kick is a half step from v_0: v_½ = v_0 + (h/2) a_0.
+        eval(sys, st, st.t, st.x, first ? std::span<const double>(st.v) : none, st.a);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double kick = first ? 0.5 * h : h;
+            st.v_prev[i] = (first ? st.v[i] : st.v_prev[i]) + kick * st.a[i];
+            st.x[i] += h * st.v_prev[i];
+        }
+        break;
+
+    case Method::staggered: {
+        // Half steps H = h/2 with the two-step rule q_{k+2} = q_k + h q'_{k+1},
+        // q'_{k+2} = q'_k + h A(t_{k+1}, q_{k+1}, q'_{k+1}); (x_prev, v_prev) is the state at t - h/2.
+        const double half = 0.5 * h;
+        if (first) { // x_1 = x_0 + (h/2) v_0, v_1 = v_0 + (h/2) A(0, x_0, v_0)
+            eval(sys, st, st.t, st.x, st.v, st.a);
+            for (std::size_t i = 0; i < n; ++i) {
+                st.x_prev[i] = st.x[i] + half * st.v[i];
+                st.v_prev[i] = st.v[i] + half * st.a[i];
+            }
+        } else { // (x, v) at t+h/2 from (x_prev, v_prev) at t-h/2 and A at t
+            eval(sys, st, st.t, st.x, st.v, st.a);
+            for (std::size_t i = 0; i < n; ++i) {
+                const double xh = st.x_prev[i] + h * st.v[i];
+                const double vh = st.v_prev[i] + h * st.a[i];
+                st.x_prev[i] = xh;
+                st.v_prev[i] = vh;
+            }
+        }
+        // Now (x, v) at t and (x_prev, v_prev) at t + h/2: the second half step reaches t + h.
+        eval(sys, st, st.t + half, st.x_prev, st.v_prev, st.a);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double x_next = st.x[i] + h * st.v_prev[i];
+            const double v_next = st.v[i] + h * st.a[i];
+            st.x[i] = x_next;
+            st.v[i] = v_next;
+        }
+        break;
+    }
+
+    case Method::rk4: {
+        // k_j = (v_j, A(t_j, x_j, v_j)); sums weighted 1, 2, 2, 1.
+        auto stage = [&](double tj, double w, double scale) {
+            eval(sys, st, tj, st.tmp_x, st.tmp_v, st.a);
+            for (std::size_t i = 0; i < n; ++i) {
+                st.sum_x[i] += w * st.tmp_v[i];
+                st.sum_v[i] += w * st.a[i];
+            }
+            for (std::size_t i = 0; i < n && scale > 0.0; ++i) {
+                const double vi = st.tmp_v[i];
+                st.tmp_x[i] = st.x[i] + scale * vi;
+                st.tmp_v[i] = st.v[i] + scale * st.a[i];
+            }
+        };
+        st.tmp_x = st.x;
+        st.tmp_v = st.v;
+        std::fill(st.sum_x.begin(), st.sum_x.end(), 0.0);
+        std::fill(st.sum_v.begin(), st.sum_v.end(), 0.0);
+        stage(st.t, 1.0, 0.5 * h);
+        stage(st.t + 0.5 * h, 2.0, 0.5 * h);
+        stage(st.t + 0.5 * h, 2.0, h);
+        stage(st.t + h, 1.0, 0.0);
+        for (std::size_t i = 0; i < n; ++i) {
+            st.x[i] += h / 6.0 * st.sum_x[i];
+            st.v[i] += h / 6.0 * st.sum_v[i];
+        }
+        break;
+    }
+
+    case Method::velocity_verlet:
+        if (!st.a_valid) eval(sys, st, st.t, st.x, st.v, st.a);
+        for (std::size_t i = 0; i < n; ++i) {
+            st.x[i] += h * st.v[i] + 0.5 * h * h * st.a[i];
+            st.tmp_v[i] = st.v[i] + h * st.a[i]; // predicted v for velocity-dependent forces
+        }
+        eval(sys, st, st.t + h, st.x, s.velocity_forces ? std::span<const double>(st.tmp_v) : none,
+             st.sum_v);
+        for (std::size_t i = 0; i < n; ++i) {
+            st.v[i] += 0.5 * h * (st.a[i] + st.sum_v[i]);
+            st.a[i] = st.sum_v[i];
+        }
+        st.a_valid = true;
+        break;
+    }
+
+    ++st.step;
+    st.t = static_cast<double>(st.step) * h; // no accumulated round-off in t
+}
+
+/// Make `v` the velocity at t for methods that do not carry it (second-order accurate:
+/// v_i = (x_i - x_{i-1})/h + (h/2) a_i for the Verlet family, v_{i-½} + (h/2) a_i for leapfrog).
+/// Costs one force evaluation, not counted as integration work. Returns evaluations made.
+template <class System>
+int sync_velocity(const IntegratorSettings& s, double h, System& sys, IntegratorState& st) {
+    if (velocity_is_state(s.method) || st.step == 0) return 0;
+    const std::size_t n = st.dof();
+    if (s.method == Method::leapfrog) {
+        sys.acceleration(st.t, st.x, {}, st.a);
+        for (std::size_t i = 0; i < n; ++i) st.v[i] = st.v_prev[i] + 0.5 * h * st.a[i];
+        return 1;
+    }
+    detail::backward_velocity(st, h, st.tmp_v);
+    sys.acceleration(st.t, st.x, st.tmp_v, st.a);
+    // verlet-viscous integrates x'' = A - (δ/h) x': its drag belongs in the half-step term too.
+    const double drag = s.method == Method::verlet_viscous ? s.delta / h : 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+        st.v[i] = st.tmp_v[i] + 0.5 * h * (st.a[i] - drag * st.tmp_v[i]);
+    return 1;
+}
+
+} // namespace vbx

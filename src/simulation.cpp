@@ -1,0 +1,191 @@
+#include "simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "atomic_file.h"
+#include "errors.h"
+#include "hash.h"
+#include "pendulum.h"
+#include "world.h"
+
+namespace vbx {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// "step 120000/1000000 (12%), 3.1 s left" on stderr, once the run has taken a second.
+class Progress {
+public:
+    Progress(bool enabled, std::int64_t total) : enabled_(enabled), total_(total), start_(Clock::now()) {}
+    void update(std::int64_t done) {
+        if (!enabled_ || (done & 63) != 0) return;
+        const double elapsed = seconds_since(start_);
+        if (elapsed < 1.0 || elapsed - last_ < 0.25) return;
+        last_ = elapsed;
+        const double frac = static_cast<double>(done) / static_cast<double>(total_);
+        std::fprintf(stderr, "\rstep %lld/%lld (%3.0f%%), %.1f s left   ", static_cast<long long>(done),
+                     static_cast<long long>(total_), 100.0 * frac, elapsed * (1.0 - frac) / frac);
+        shown_ = true;
+    }
+    ~Progress() {
+        if (shown_) std::fprintf(stderr, "\r%60s\r", "");
+    }
+
+private:
+    bool enabled_;
+    std::int64_t total_;
+    Clock::time_point start_;
+    double last_ = 0.0;
+    bool shown_ = false;
+};
+
+std::int64_t total_steps(const Scene& s, const RunOptions& o) {
+    return o.duration ? std::max<std::int64_t>(1, std::llround(*o.duration / s.h)) : s.steps();
+}
+
+// A frame is every `substeps` steps, plus the last step.
+bool is_frame(std::int64_t step, std::int64_t total, int substeps) {
+    return step % substeps == 0 || step == total;
+}
+
+RunSummary run_world(const Scene& s, const RunOptions& o) {
+    RunSummary r;
+    World world(s);
+    const std::int64_t total = total_steps(s, o);
+    std::unique_ptr<AtomicFile> csv;
+    auto write_frame = [&] {
+        if (!csv) return;
+        const auto x = world.positions();
+        const auto v = world.velocities();
+        auto& out = csv->stream();
+        for (std::size_t i = 0; i < world.size(); ++i)
+            out << fmt::format("{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g}\n", world.time(), i, x[2 * i],
+                               x[2 * i + 1], v[2 * i], v[2 * i + 1]);
+    };
+    if (!o.state_csv.empty()) {
+        csv = std::make_unique<AtomicFile>(o.state_csv);
+        csv->stream() << "t,id,x,y,vx,vy\n";
+    }
+    r.energy_initial = world.kinetic_energy() + world.potential_energy();
+    write_frame();
+    Progress progress(o.progress, total);
+    const auto start = Clock::now();
+    for (std::int64_t k = 1; k <= total; ++k) {
+        world.step();
+        if (is_frame(k, total, s.substeps)) write_frame();
+        progress.update(k);
+    }
+    r.wall_seconds = seconds_since(start);
+    r.energy_final = world.kinetic_energy() + world.potential_energy();
+    r.steps = world.steps_taken();
+    r.final_time = world.time();
+    r.particles = world.size();
+    r.force_evaluations = world.force_evaluations();
+    r.state_hash = world.state_hash();
+    if (csv) csv->commit();
+    return r;
+}
+
+RunSummary run_pendulum(const Scene& s, const RunOptions& o) {
+    const PendulumDef& p = *s.pendulum;
+    PendulumSystem sys{p.g / p.length};
+    IntegratorState st(1);
+    st.x[0] = p.theta0;
+    st.v[0] = p.omega0;
+    PeriodDetector detector;
+    detector.observe(0.0, st.v[0]);
+    const std::int64_t total = total_steps(s, o);
+    std::unique_ptr<AtomicFile> csv;
+    auto write_frame = [&] {
+        if (csv) csv->stream() << fmt::format("{:.15g},{:.15g},{:.15g}\n", st.t, st.x[0], st.v[0]);
+    };
+    if (!o.state_csv.empty()) {
+        csv = std::make_unique<AtomicFile>(o.state_csv);
+        csv->stream() << "t,theta,w\n";
+    }
+    // E = m l² (½w² + (g/l)(1 - cos θ)), J.
+    const double scale = p.bob_mass * p.length * p.length;
+    RunSummary r;
+    r.energy_initial = scale * pendulum_energy(sys.g_over_l, st.x[0], st.v[0]);
+    write_frame();
+    Progress progress(o.progress, total);
+    const auto start = Clock::now();
+    for (std::int64_t k = 1; k <= total; ++k) {
+        step(s.integrator, s.h, sys, st);
+        sync_velocity(s.integrator, s.h, sys, st); // w at every step, for the crossing detector
+        if (!std::isfinite(st.x[0]) || !std::isfinite(st.v[0]))
+            throw RunError(fmt::format("step {} (t = {:g} s): the pendulum's state is non-finite (theta = {}, w = {})",
+                                       k, st.t, st.x[0], st.v[0]));
+        detector.observe(st.t, st.v[0]);
+        if (is_frame(k, total, s.substeps)) write_frame();
+        progress.update(k);
+    }
+    r.wall_seconds = seconds_since(start);
+    r.energy_final = scale * pendulum_energy(sys.g_over_l, st.x[0], st.v[0]);
+    r.steps = st.step;
+    r.final_time = st.t;
+    r.particles = 1;
+    r.force_evaluations = st.force_evals;
+    StateHash hash;
+    hash.add(st.x);
+    hash.add(st.v);
+    r.state_hash = hash.hex();
+    PendulumResult pr;
+    pr.period_numeric = detector.period_from_first_crossing();
+    pr.period_numeric_crossings = detector.period_from_crossings();
+    pr.period_exact = pendulum_period_exact(p.length, p.g, p.theta0);
+    pr.period_small_angle = pendulum_period_small_angle(p.length, p.g);
+    pr.crossings = detector.crossings().size();
+    r.pendulum = pr;
+    if (csv) csv->commit();
+    return r;
+}
+
+std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
+
+} // namespace
+
+RunSummary run_scene(const Scene& scene, const RunOptions& options) {
+    RunSummary r = scene.pendulum ? run_pendulum(scene, options) : run_world(scene, options);
+    r.scene = scene.source;
+    r.integrator = std::string(method_name(scene.integrator.method));
+    return r;
+}
+
+std::string summary_json(const RunSummary& r) {
+    std::string scene;
+    for (char c : r.scene) {
+        if (c == '"' || c == '\\') scene += '\\';
+        scene += c;
+    }
+    std::string out = "{\n";
+    out += fmt::format("  \"scene\": \"{}\",\n  \"integrator\": \"{}\",\n  \"particles\": {},\n", scene, r.integrator,
+                       r.particles);
+    out += fmt::format("  \"steps\": {},\n  \"final_time\": {},\n  \"state_hash\": \"{}\",\n", r.steps,
+                       json_number(r.final_time), r.state_hash);
+    out += fmt::format("  \"energy_initial\": {},\n  \"energy_final\": {},\n", json_number(r.energy_initial),
+                       json_number(r.energy_final));
+    out += fmt::format("  \"force_evaluations\": {},\n  \"wall_time_s\": {}", r.force_evaluations,
+                       json_number(r.wall_seconds));
+    if (r.pendulum) {
+        const PendulumResult& p = *r.pendulum;
+        out += fmt::format(",\n  \"period_numeric\": {},\n  \"period_numeric_crossings\": {},\n", json_number(p.period_numeric),
+                           json_number(p.period_numeric_crossings));
+        out += fmt::format("  \"period_exact\": {},\n  \"period_small_angle\": {},\n  \"crossings\": {}",
+                           json_number(p.period_exact), json_number(p.period_small_angle), p.crossings);
+    }
+    out += "\n}\n";
+    return out;
+}
+
+} // namespace vbx

@@ -1,0 +1,44 @@
+#pragma once
+// Running a scene from start to end: the particle world or the angle pendulum, with the state
+// written per frame and a summary at the end. Shared by the CLI, the tests and the benchmarks.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "scene.h"
+
+namespace vbx {
+
+struct RunOptions {
+    std::optional<double> duration; // overrides the scene's, s
+    std::string state_csv;          // empty: no state file
+    bool progress = false;          // a progress line on stderr (the CLI sets it on terminals)
+};
+
+struct PendulumResult {
+    double period_numeric = 0.0;           // 2 × first crossing of w = 0 (slides' formula, from rest)
+    double period_numeric_crossings = 0.0; // from consecutive crossings (start-up error cancels)
+    double period_exact = 0.0;             // AGM form
+    double period_small_angle = 0.0;       // 2π√(l/g)
+    std::size_t crossings = 0;
+};
+
+struct RunSummary {
+    std::string scene, integrator;
+    std::size_t particles = 0;
+    std::int64_t steps = 0;
+    double final_time = 0.0;
+    std::string state_hash;
+    double energy_initial = 0.0, energy_final = 0.0; // J (pendulum: bob mass × the angle system's energy)
+    std::int64_t force_evaluations = 0;
+    double wall_seconds = 0.0;
+    std::optional<PendulumResult> pendulum;
+};
+
+/// Run the scene to its end. Throws RunError on non-finite state, std::runtime_error on I/O.
+RunSummary run_scene(const Scene& scene, const RunOptions& options);
+
+/// The summary as one JSON object (non-finite numbers as null).
+std::string summary_json(const RunSummary& summary);
+
+} // namespace vbx

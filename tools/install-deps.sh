@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package verletbox's build, tests and tools need. Idempotent.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config   # compiler and build
+  libtomlplusplus-dev                # scene files (TOML)
+  libcli11-dev                       # command line
+  libfmt-dev                         # formatting (g++ 12 has no std::format)
+  libgtest-dev                       # tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo=""
+  [[ $(id -u) -ne 0 ]] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+echo "install-deps: all ${#packages[@]} packages present"
