@@ -42,7 +42,8 @@ std::vector<std::string> describe(const Scene& s) {
     if (in.method == Method::verlet || in.method == Method::verlet_backward || in.method == Method::verlet_pc ||
         in.method == Method::verlet_viscous)
         method += fmt::format(" (start: {})", verlet_start_name(in.start));
-    if (in.method == Method::verlet_viscous) method += fmt::format(", delta = {:g} (gamma = {:g}/s)", in.delta, in.delta / s.h);
+    if (in.method == Method::verlet_viscous)
+        method += fmt::format(", delta = {:g} (gamma = {:g}/s)", in.delta, in.delta / s.h);
     out.push_back(method);
     out.push_back(fmt::format("time: h = {:g} s, {} steps to {:g} s, {} substep(s) per frame ({:g} frames/s)", s.h,
                               s.steps(), s.duration, s.substeps, 1.0 / s.frame_interval()));
@@ -55,8 +56,8 @@ std::vector<std::string> describe(const Scene& s) {
         return out;
     }
     const auto statics = std::count_if(s.particles.begin(), s.particles.end(), [](auto& p) { return p.fixed; });
-    out.push_back(fmt::format("world: {:g} x {:g} m; particles: {} ({} static)", s.width, s.height,
-                              s.particles.size(), statics));
+    out.push_back(
+        fmt::format("world: {:g} x {:g} m; particles: {} ({} static)", s.width, s.height, s.particles.size(), statics));
     const ForceSet& f = s.forces;
     std::vector<std::string> names;
     if (f.gravity) names.push_back(fmt::format("gravity ({:g}, {:g}) m/s^2", f.gravity->x, f.gravity->y));
@@ -84,9 +85,9 @@ std::vector<Advisory> advisories(const Scene& s) {
                                        what, hw, growth),
                            growth > 1.1});
         } else {
-            out.push_back({fmt::format("{}: h*omega = {:.4g} (stable below {:.4g} for {})", what, hw, limit,
-                                       method_name(m)),
-                           hw >= limit});
+            out.push_back(
+                {fmt::format("{}: h*omega = {:.4g} (stable below {:.4g} for {})", what, hw, limit, method_name(m)),
+                 hw >= limit});
         }
     };
     if (s.pendulum) {

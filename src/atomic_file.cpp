@@ -9,8 +9,7 @@
 
 namespace vbx {
 
-AtomicFile::AtomicFile(std::string path)
-    : path_(std::move(path)), temp_(path_ + ".tmp." + std::to_string(::getpid())) {
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_(path_ + ".tmp." + std::to_string(::getpid())) {
     out_.open(temp_, std::ios::binary | std::ios::trunc);
     if (!out_) throw std::runtime_error("cannot write " + temp_ + ": " + std::strerror(errno));
 }

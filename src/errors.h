@@ -8,10 +8,9 @@ namespace vbx {
 /// A scene file problem, located: "file:line:col: key: what is wrong". Exit code 2.
 class SceneError : public std::runtime_error {
 public:
-    SceneError(const std::string& file, int line, int column, const std::string& key,
-               const std::string& what)
-        : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                             key + ": " + what),
+    SceneError(const std::string& file, int line, int column, const std::string& key, const std::string& what)
+        : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + key + ": " +
+                             what),
           key_(key), line_(line) {}
     const std::string& key() const { return key_; }
     int line() const { return line_; }

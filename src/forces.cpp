@@ -51,8 +51,7 @@ Vec2 drag_force(Vec2 v, double k, double n) {
 Vec2 wind_velocity(const Wind& w, double t, Vec2 x) {
     switch (w.field) {
     case WindField::uniform: return w.velocity;
-    case WindField::gust:
-        return (1.0 + w.amplitude * std::sin(2.0 * std::numbers::pi * w.frequency * t)) * w.velocity;
+    case WindField::gust: return (1.0 + w.amplitude * std::sin(2.0 * std::numbers::pi * w.frequency * t)) * w.velocity;
     case WindField::shear: return (x.y / w.scale) * w.velocity;
     }
     return {};
@@ -83,7 +82,8 @@ void accumulate_forces(const ForceSet& forces, double t, const ForceInputs& in, 
     }
     for (const AnchorSpring& s : forces.anchors) {
         const Vec2 v = have_v ? at(in.v, s.particle) : Vec2{};
-        if (moving(s.particle)) add(f, s.particle, spring_force(at(in.x, s.particle) - s.anchor, v, s.ks, s.rest, s.kd));
+        if (moving(s.particle))
+            add(f, s.particle, spring_force(at(in.x, s.particle) - s.anchor, v, s.ks, s.rest, s.kd));
     }
     for (const Spring& s : forces.springs) {
         const Vec2 l_dot = have_v ? at(in.v, s.a) - at(in.v, s.b) : Vec2{};

@@ -65,9 +65,9 @@ std::string_view wind_field_name(WindField f);
 
 /// Particle data the forces read: flat arrays indexed by particle id.
 struct ForceInputs {
-    std::span<const double> x;        // 2N: x0, y0, x1, y1, ...
-    std::span<const double> v;        // 2N, or empty when no declared force uses velocity
-    std::span<const double> mass;     // N
+    std::span<const double> x;           // 2N: x0, y0, x1, y1, ...
+    std::span<const double> v;           // 2N, or empty when no declared force uses velocity
+    std::span<const double> mass;        // N
     std::span<const std::uint8_t> fixed; // N: 1 for static circles, which feel no force
 };
 

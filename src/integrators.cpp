@@ -36,9 +36,10 @@ const MethodInfo& info(Method m) {
     return kMethods[0];
 }
 
-constexpr std::array<Method, 9> kAll{Method::euler,          Method::verlet,   Method::verlet_backward,
-                                     Method::verlet_pc,      Method::verlet_viscous, Method::leapfrog,
-                                     Method::staggered,      Method::rk4,      Method::velocity_verlet};
+constexpr std::array<Method, 9> kAll{
+    Method::euler,          Method::verlet,   Method::verlet_backward, Method::verlet_pc,
+    Method::verlet_viscous, Method::leapfrog, Method::staggered,       Method::rk4,
+    Method::velocity_verlet};
 } // namespace
 
 std::string_view method_name(Method m) { return info(m).name; }
@@ -60,17 +61,14 @@ std::optional<VerletStart> verlet_start_from_name(std::string_view name) {
     return std::nullopt;
 }
 
-std::string_view verlet_start_name(VerletStart s) {
-    return s == VerletStart::slides ? "slides" : "second-order";
-}
+std::string_view verlet_start_name(VerletStart s) { return s == VerletStart::slides ? "slides" : "second-order"; }
 
 bool velocity_is_state(Method m) {
-    return m == Method::euler || m == Method::staggered || m == Method::rk4 ||
-           m == Method::velocity_verlet;
+    return m == Method::euler || m == Method::staggered || m == Method::rk4 || m == Method::velocity_verlet;
 }
 
 IntegratorState::IntegratorState(std::size_t dof)
-    : x(dof, 0.0), v(dof, 0.0), x_prev(dof, 0.0), v_prev(dof, 0.0), a(dof, 0.0), tmp_x(dof, 0.0),
-      tmp_v(dof, 0.0), sum_x(dof, 0.0), sum_v(dof, 0.0) {}
+    : x(dof, 0.0), v(dof, 0.0), x_prev(dof, 0.0), v_prev(dof, 0.0), a(dof, 0.0), tmp_x(dof, 0.0), tmp_v(dof, 0.0),
+      sum_x(dof, 0.0), sum_v(dof, 0.0) {}
 
 } // namespace vbx

@@ -58,12 +58,12 @@ std::string_view verlet_start_name(VerletStart s);
 struct IntegratorState {
     double t = 0.0;
     std::int64_t step = 0;
-    std::vector<double> x;      // q at t
-    std::vector<double> v;      // q' at t where the method carries it (see velocity_is_state)
-    std::vector<double> x_prev; // Verlet family: q at t - h; staggered: q at t - h/2
-    std::vector<double> v_prev; // staggered: q' at t - h/2; leapfrog: q' at t - h/2
+    std::vector<double> x;                             // q at t
+    std::vector<double> v;                             // q' at t where the method carries it (see velocity_is_state)
+    std::vector<double> x_prev;                        // Verlet family: q at t - h; staggered: q at t - h/2
+    std::vector<double> v_prev;                        // staggered: q' at t - h/2; leapfrog: q' at t - h/2
     std::vector<double> a, tmp_x, tmp_v, sum_x, sum_v; // scratch, sized once
-    bool a_valid = false;       // velocity Verlet: `a` holds A(t, x, v)
+    bool a_valid = false;                              // velocity Verlet: `a` holds A(t, x, v)
     std::int64_t force_evals = 0;
 
     explicit IntegratorState(std::size_t dof = 0);
@@ -80,8 +80,8 @@ bool velocity_is_state(Method m);
 
 namespace detail {
 template <class System>
-void eval(System& sys, IntegratorState& st, double t, std::span<const double> x,
-          std::span<const double> v, std::span<double> a) {
+void eval(System& sys, IntegratorState& st, double t, std::span<const double> x, std::span<const double> v,
+          std::span<double> a) {
     sys.acceleration(t, x, v, a);
     ++st.force_evals;
 }
@@ -248,8 +248,7 @@ void step(const IntegratorSettings& s, double h, System& sys, IntegratorState& s
             st.x[i] += h * st.v[i] + 0.5 * h * h * st.a[i];
             st.tmp_v[i] = st.v[i] + h * st.a[i]; // predicted v for velocity-dependent forces
         }
-        eval(sys, st, st.t + h, st.x, s.velocity_forces ? std::span<const double>(st.tmp_v) : none,
-             st.sum_v);
+        eval(sys, st, st.t + h, st.x, s.velocity_forces ? std::span<const double>(st.tmp_v) : none, st.sum_v);
         for (std::size_t i = 0; i < n; ++i) {
             st.v[i] += 0.5 * h * (st.a[i] + st.sum_v[i]);
             st.a[i] = st.sum_v[i];
@@ -278,8 +277,7 @@ int sync_velocity(const IntegratorSettings& s, double h, System& sys, Integrator
     sys.acceleration(st.t, st.x, st.tmp_v, st.a);
     // verlet-viscous integrates x'' = A - (δ/h) x': its drag belongs in the half-step term too.
     const double drag = s.method == Method::verlet_viscous ? s.delta / h : 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-        st.v[i] = st.tmp_v[i] + 0.5 * h * (st.a[i] - drag * st.tmp_v[i]);
+    for (std::size_t i = 0; i < n; ++i) st.v[i] = st.tmp_v[i] + 0.5 * h * (st.a[i] - drag * st.tmp_v[i]);
     return 1;
 }
 

@@ -17,9 +17,7 @@ double agm(double a, double b) {
     return a;
 }
 
-double pendulum_period_small_angle(double length, double g) {
-    return 2.0 * std::numbers::pi * std::sqrt(length / g);
-}
+double pendulum_period_small_angle(double length, double g) { return 2.0 * std::numbers::pi * std::sqrt(length / g); }
 
 double pendulum_period_exact(double length, double g, double theta0) {
     // T = 4√(l/g) K(sin(θ₀/2)) = 2π√(l/g) / AGM(1, cos(θ₀/2)); the AGM form keeps full precision

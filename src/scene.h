@@ -14,29 +14,29 @@
 namespace vbx {
 
 struct ParticleDef {
-    Vec2 position;        // m
-    Vec2 velocity;        // m/s
-    double mass = 1.0;    // kg
-    double radius = 0.1;  // m
+    Vec2 position;       // m
+    Vec2 velocity;       // m/s
+    double mass = 1.0;   // kg
+    double radius = 0.1; // m
     std::uint32_t group = 0;
-    bool fixed = false;   // a static circle: never moves, feels no force
+    bool fixed = false; // a static circle: never moves, feels no force
 };
 
 enum class ColorMode { particle, speed, group };
 
 /// How frames will look. Rendering itself is not part of this version; the block is validated.
 struct RenderDef {
-    int width = 800, height = 800; // pixels
+    int width = 800, height = 800;       // pixels
     std::uint32_t background = 0x101018; // 0xRRGGBB
     ColorMode color = ColorMode::particle;
 };
 
 struct Scene {
-    std::string source = "<scene>";  // file name, for messages
+    std::string source = "<scene>";     // file name, for messages
     double width = 10.0, height = 10.0; // world window [0, width] × [0, height], m, y up
-    double h = 0.01;                  // time step, s
-    double duration = 1.0;            // s
-    int substeps = 1;                 // steps per output frame
+    double h = 0.01;                    // time step, s
+    double duration = 1.0;              // s
+    int substeps = 1;                   // steps per output frame
     IntegratorSettings integrator;
     std::vector<ParticleDef> particles;
     ForceSet forces;

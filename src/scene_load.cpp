@@ -16,13 +16,13 @@ namespace vbx {
 namespace {
 
 // Physical sanity bounds: beyond these a value is a typo, not a scene.
-constexpr Range kCoordinate{-1e9, 1e9};      // m
-constexpr Range kSpeed{-1e8, 1e8};           // m/s
-constexpr Range kMass{0.0, 1e9, true};       // kg
-constexpr Range kRadius{0.0, 1e6, true};     // m
-constexpr Range kWorldSize{0.0, 1e6, true};  // m
-constexpr Range kStiffness{0.0, 1e12};       // N/m, N·s/m
-constexpr Range kLength{0.0, 1e6};           // m
+constexpr Range kCoordinate{-1e9, 1e9};     // m
+constexpr Range kSpeed{-1e8, 1e8};          // m/s
+constexpr Range kMass{0.0, 1e9, true};      // kg
+constexpr Range kRadius{0.0, 1e6, true};    // m
+constexpr Range kWorldSize{0.0, 1e6, true}; // m
+constexpr Range kStiffness{0.0, 1e12};      // N/m, N·s/m
+constexpr Range kLength{0.0, 1e6};          // m
 
 // --- particles ------------------------------------------------------------------------------
 
@@ -212,7 +212,8 @@ void read_integrator(Fields& top, Scene& s) {
     if (in.method == Method::verlet_viscous) {
         // δ = γ h keeps the drag rate γ fixed when h changes; a fixed δ would not.
         in.delta = gamma ? *gamma * s.h : delta.value_or(0.01);
-        if (in.delta > 1.0) f->fail("gamma", fmt::format("γh = {:g} exceeds 1: the step is too long for this drag", in.delta));
+        if (in.delta > 1.0)
+            f->fail("gamma", fmt::format("γh = {:g} exceeds 1: the step is too long for this drag", in.delta));
     }
     f->finish();
 }
@@ -221,11 +222,11 @@ void check_integrator_fits_forces(Fields& top, Scene& s) {
     s.integrator.velocity_forces = s.forces.needs_velocity();
     if (!s.integrator.velocity_forces || accepts_velocity_forces(s.integrator.method)) return;
     auto f = top.table("integrator");
-    const std::string what = fmt::format(
-        "'{}' has no velocity to give the declared velocity-dependent forces (drag, viscosity or a spring "
-        "with kd > 0); use 'verlet-pc' (second order) or 'verlet-backward', or for pure viscosity "
-        "'verlet-viscous' with gamma = c/m",
-        method_name(s.integrator.method));
+    const std::string what =
+        fmt::format("'{}' has no velocity to give the declared velocity-dependent forces (drag, viscosity or a spring "
+                    "with kd > 0); use 'verlet-pc' (second order) or 'verlet-backward', or for pure viscosity "
+                    "'verlet-viscous' with gamma = c/m",
+                    method_name(s.integrator.method));
     if (f) f->fail("method", what);
     top.fail_table(what);
 }
@@ -276,10 +277,9 @@ Scene read_scene(const toml::table& root, const std::string& name) {
     Scene s;
     s.source = name;
     Fields top(root, "", name);
-    top.string("name", "");        // free text, for people
+    top.string("name", ""); // free text, for people
     top.string("description", "");
-    if (top.has("collisions"))
-        top.fail("collisions", "collisions are not available in this version of verletbox");
+    if (top.has("collisions")) top.fail("collisions", "collisions are not available in this version of verletbox");
     if (auto w = top.table("world")) {
         s.width = w->number("width", 10.0, kWorldSize);
         s.height = w->number("height", 10.0, kWorldSize);

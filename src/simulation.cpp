@@ -19,9 +19,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 /// "step 120000/1000000 (12%), 3.1 s left" on stderr, once the run has taken a second.
 class Progress {
@@ -54,9 +52,7 @@ std::int64_t total_steps(const Scene& s, const RunOptions& o) {
 }
 
 // A frame is every `substeps` steps, plus the last step.
-bool is_frame(std::int64_t step, std::int64_t total, int substeps) {
-    return step % substeps == 0 || step == total;
-}
+bool is_frame(std::int64_t step, std::int64_t total, int substeps) { return step % substeps == 0 || step == total; }
 
 RunSummary run_world(const Scene& s, const RunOptions& o) {
     RunSummary r;
@@ -69,8 +65,8 @@ RunSummary run_world(const Scene& s, const RunOptions& o) {
         const auto v = world.velocities();
         auto& out = csv->stream();
         for (std::size_t i = 0; i < world.size(); ++i)
-            out << fmt::format("{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g}\n", world.time(), i, x[2 * i],
-                               x[2 * i + 1], v[2 * i], v[2 * i + 1]);
+            out << fmt::format("{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g}\n", world.time(), i, x[2 * i], x[2 * i + 1],
+                               v[2 * i], v[2 * i + 1]);
     };
     if (!o.state_csv.empty()) {
         csv = std::make_unique<AtomicFile>(o.state_csv);
@@ -179,8 +175,8 @@ std::string summary_json(const RunSummary& r) {
                        json_number(r.wall_seconds));
     if (r.pendulum) {
         const PendulumResult& p = *r.pendulum;
-        out += fmt::format(",\n  \"period_numeric\": {},\n  \"period_numeric_crossings\": {},\n", json_number(p.period_numeric),
-                           json_number(p.period_numeric_crossings));
+        out += fmt::format(",\n  \"period_numeric\": {},\n  \"period_numeric_crossings\": {},\n",
+                           json_number(p.period_numeric), json_number(p.period_numeric_crossings));
         out += fmt::format("  \"period_exact\": {},\n  \"period_small_angle\": {},\n  \"crossings\": {}",
                            json_number(p.period_exact), json_number(p.period_small_angle), p.crossings);
     }

@@ -83,9 +83,7 @@ double World::kinetic_energy() {
     return e;
 }
 
-double World::potential_energy() const {
-    return vbx::potential_energy(forces_, {state_.x, {}, mass_, fixed_});
-}
+double World::potential_energy() const { return vbx::potential_energy(forces_, {state_.x, {}, mass_, fixed_}); }
 
 std::string World::state_hash() {
     StateHash hash;

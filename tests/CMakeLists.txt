@@ -1,1 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(VERLETBOX_TESTS
+  test_integrators
+  test_forces
+  test_pendulum
+  test_scene_load
+  test_world
+  test_cli
+)
+
+foreach(name IN LISTS VERLETBOX_TESTS)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE verletbox_lib verletbox_flags GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    VERLETBOX_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+    VERLETBOX_EXE="$<TARGET_FILE:verletbox>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endforeach()
+add_dependencies(test_cli verletbox)

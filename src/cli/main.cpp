@@ -28,8 +28,7 @@ int check(const std::string& path) {
     const vbx::Scene scene = vbx::load_scene_file(path);
     fmt::print("{}: ok\n", path);
     for (const std::string& line : vbx::describe(scene)) fmt::print("  {}\n", line);
-    for (const vbx::Advisory& a : vbx::advisories(scene))
-        fmt::print("  {}{}\n", a.warning ? "WARNING: " : "", a.text);
+    for (const vbx::Advisory& a : vbx::advisories(scene)) fmt::print("  {}{}\n", a.warning ? "WARNING: " : "", a.text);
     return 0;
 }
 

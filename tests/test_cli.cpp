@@ -1,0 +1,124 @@
+// The command line as a user runs it: exit codes, files written whole or not at all, messages.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+    int code;
+    std::string out; // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+    const std::string cmd = std::string(VERLETBOX_EXE) + " " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[4096];
+    while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+    const int status = pclose(p);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string read(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("verletbox_cli_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    std::size_t files_in_dir() const {
+        return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}));
+    }
+    fs::path dir_;
+};
+
+// The README's example: exercise 3's CSV ends at t = 0.3 with x = 1.2, v = 2.
+TEST_F(Cli, Exercise3StateCsv) {
+    const fs::path csv = dir_ / "out.csv";
+    const Result r = run("run " + vbx::test::scene_path("exercise3.toml") + " --quiet --state-csv " + csv.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    const std::string text = read(csv);
+    EXPECT_EQ(text.rfind("t,id,x,y,vx,vy\n", 0), 0u);
+    EXPECT_NE(text.find("\n0.3,0,0,1.2,0,2\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("\n0.1,0,0,0.5,0,4\n"), std::string::npos) << text;
+    EXPECT_EQ(files_in_dir(), 1u); // no temporary left behind
+}
+
+TEST_F(Cli, SummaryJsonAndDurationOverride) {
+    const fs::path json = dir_ / "s.json";
+    const Result r = run("run " + vbx::test::scene_path("pendulum_90.toml") + " --quiet --duration 3 --summary-json " +
+                         json.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    const std::string j = read(json);
+    EXPECT_NE(j.find("\"steps\": 3000"), std::string::npos) << j;
+    EXPECT_NE(j.find("\"period_exact\": 2.367841947"), std::string::npos) << j;
+}
+
+TEST_F(Cli, PendulumCsvHeader) {
+    const fs::path csv = dir_ / "p.csv";
+    ASSERT_EQ(
+        run("run " + vbx::test::scene_path("pendulum_10.toml") + " -q --duration 0.1 --state-csv " + csv.string()).code,
+        0);
+    EXPECT_EQ(read(csv).rfind("t,theta,w\n0,0.174532925199433,0\n", 0), 0u) << read(csv);
+}
+
+// A bad scene: exit 2, the message located, and nothing written.
+TEST_F(Cli, BadSceneExitsTwoAndWritesNothing) {
+    const fs::path scene = dir_ / "bad.toml";
+    std::ofstream(scene) << "[time]\nh = 0.01\nduration = 1.0\n[[particles]]\npos = [1.0, 1.0]\nmass = -3\n";
+    const fs::path csv = dir_ / "never.csv";
+    const Result r = run("run " + scene.string() + " --state-csv " + csv.string() + " --summary-json " +
+                         (dir_ / "never.json").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.out.find(scene.string() + ":6:8: particles[0].mass: must be > 0"), std::string::npos) << r.out;
+    EXPECT_EQ(files_in_dir(), 1u); // only the scene itself
+}
+
+// A run that goes non-finite: exit 3, the step and particle named, no partial CSV.
+TEST_F(Cli, NonFiniteRunExitsThreeAndLeavesNoPartialFile) {
+    const fs::path scene = dir_ / "boom.toml";
+    std::ofstream(scene) << "[time]\nh = 0.5\nduration = 1000.0\n[[particles]]\npos = [1.0, 1.0]\n"
+                            "[[forces.anchor]]\nparticle = 0\nanchor = [0.0, 1.0]\nks = 10000.0\nrest = 0.5\n";
+    const Result r = run("run " + scene.string() + " --state-csv " + (dir_ / "partial.csv").string());
+    EXPECT_EQ(r.code, 3) << r.out;
+    EXPECT_NE(r.out.find("particle 0"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("warning: stiffest spring"), std::string::npos) << r.out; // warned before starting
+    EXPECT_EQ(files_in_dir(), 1u);
+}
+
+TEST_F(Cli, CheckDescribesTheScene) {
+    const Result r = run("check " + vbx::test::scene_path("damped_spring.toml"));
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("integrator: verlet-pc"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("velocity needed by forces: yes"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("h*omega = 0.02"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+    EXPECT_EQ(run("").code, 2);
+    EXPECT_EQ(run("run").code, 2);
+    EXPECT_EQ(run("run " + vbx::test::scene_path("spring.toml") + " --duration -1").code, 2);
+    EXPECT_EQ(run("run /nonexistent.toml").code, 2);
+    EXPECT_EQ(run("--help").code, 0);
+}
+
+} // namespace

@@ -1,0 +1,70 @@
+#pragma once
+// Small systems with closed-form solutions, and a driver that integrates them: the independent
+// truths the integrator tests compare against.
+#include <cmath>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "integrators.h"
+
+namespace vbx::test {
+
+/// x'' = -ω² x - 2ζω x'.
+struct Oscillator {
+    double omega = 1.0, zeta = 0.0;
+    void acceleration(double, std::span<const double> x, std::span<const double> v, std::span<double> a) const {
+        for (std::size_t i = 0; i < x.size(); ++i)
+            a[i] = -omega * omega * x[i] - (v.empty() ? 0.0 : 2.0 * zeta * omega * v[i]);
+    }
+    /// Closed-form x(t) from x0, v0 for under-, critically and over-damped cases.
+    double exact(double x0, double v0, double t) const {
+        const double w = omega, z = zeta;
+        if (z < 1.0) {
+            const double wd = w * std::sqrt(1.0 - z * z);
+            return std::exp(-z * w * t) * (x0 * std::cos(wd * t) + (v0 + z * w * x0) / wd * std::sin(wd * t));
+        }
+        if (z == 1.0) return std::exp(-w * t) * (x0 + (v0 + w * x0) * t);
+        const double s = std::sqrt(z * z - 1.0);
+        const double r1 = -w * (z - s), r2 = -w * (z + s);
+        const double c2 = (v0 - r1 * x0) / (r2 - r1), c1 = x0 - c2;
+        return c1 * std::exp(r1 * t) + c2 * std::exp(r2 * t);
+    }
+};
+
+/// x'' = -g.
+struct Projectile {
+    double g = 9.81;
+    void acceleration(double, std::span<const double>, std::span<const double>, std::span<double> a) const {
+        for (double& ai : a) ai = -g;
+    }
+};
+
+/// Integrate a 1-DOF system from (x0, v0) for `steps` steps; the state at the end (v synced).
+template <class System>
+IntegratorState integrate(System sys, IntegratorSettings s, double h, std::int64_t steps, double x0, double v0) {
+    IntegratorState st(1);
+    st.x[0] = x0;
+    st.v[0] = v0;
+    for (std::int64_t k = 0; k < steps; ++k) step(s, h, sys, st);
+    sync_velocity(s, h, sys, st);
+    return st;
+}
+
+/// Least-squares slope of log(error) against log(h).
+inline double fitted_order(const std::vector<double>& hs, const std::vector<double>& errors) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    const double n = static_cast<double>(hs.size());
+    for (std::size_t i = 0; i < hs.size(); ++i) {
+        const double x = std::log(hs[i]), y = std::log(errors[i]);
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
+    }
+    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+inline std::string scene_path(const std::string& name) { return std::string(VERLETBOX_SCENES_DIR) + "/" + name; }
+
+} // namespace vbx::test

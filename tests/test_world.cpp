@@ -1,0 +1,142 @@
+// The particle world end to end: the slides' exercise 3 through the scene file, a pinned state
+// hash for determinism, non-finite state stopping the run, and the stability advisories.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "advisories.h"
+#include "errors.h"
+#include "scene_load.h"
+#include "simulation.h"
+#include "test_support.h"
+#include "world.h"
+
+namespace vbx {
+namespace {
+
+// MISSION §5.3 from the shipped scene: Euler, h = 0.1, launched up at 5 m/s under g = 10.
+TEST(Exercise3, EulerStatesAtPointOneTwoThree) {
+    World w(load_scene_file(test::scene_path("exercise3.toml")));
+    const double x[] = {0.5, 0.9, 1.2}, v[] = {4.0, 3.0, 2.0};
+    for (int k = 0; k < 3; ++k) {
+        w.step();
+        // Three additions of decimal fractions: within a few ulps of the decimal values.
+        EXPECT_NEAR(w.positions()[1], x[k], 1e-15) << "t = " << w.time();
+        EXPECT_NEAR(w.velocities()[1], v[k], 1e-15);
+        // Exact solution 5t - 5t²: Euler is ahead by g h t / 2 = 0.5 t.
+        const double t = 0.1 * (k + 1);
+        EXPECT_NEAR(w.positions()[1] - (5.0 * t - 5.0 * t * t), 0.5 * t, 1e-15);
+    }
+    EXPECT_NEAR(w.time(), 0.3, 1e-15);
+}
+
+// The chain scene's final state, pinned. A change in any bit of any position or velocity changes
+// it; if a change is intended, paste the printed value.
+TEST(Determinism, ChainStateHashPinned) {
+    const Scene s = load_scene_file(test::scene_path("chain.toml"));
+    const RunSummary a = run_scene(s, {});
+    const RunSummary b = run_scene(s, {});
+    EXPECT_EQ(a.state_hash, b.state_hash);
+    EXPECT_EQ(a.state_hash, "63f358f45151cbcf") << "chain.toml state_hash is now " << a.state_hash;
+    EXPECT_EQ(a.steps, 2500);
+}
+
+// Every shipped scene is deterministic run to run (bit-identical state hash).
+TEST(Determinism, EveryShippedSceneRepeats) {
+    for (const char* name : {"projectile.toml", "spring.toml", "damped_spring.toml", "wind.toml", "pendulum_90.toml"}) {
+        const Scene s = load_scene_file(test::scene_path(name));
+        EXPECT_EQ(run_scene(s, {}).state_hash, run_scene(s, {}).state_hash) << name;
+    }
+}
+
+// A step far past the stability limit: the run stops with the step and the particle named.
+TEST(World, NonFiniteStateStopsTheRun) {
+    const Scene s = load_scene_string(R"(
+[time]
+h = 0.5
+duration = 1000.0
+[integrator]
+method = "verlet"
+[[particles]]
+pos = [1.0, 1.0]
+[[particles]]
+pos = [2.0, 1.0]
+[[forces.anchor]]
+particle = 1
+anchor = [0.0, 1.0]
+ks = 10000.0
+rest = 0.5
+)",
+                                      "unstable.toml");
+    // hω = 0.5·100 = 50 ≫ 2: the advisories say so before the run starts.
+    bool warned = false;
+    for (const Advisory& a : advisories(s)) warned |= a.warning;
+    EXPECT_TRUE(warned);
+    try {
+        run_scene(s, {});
+        FAIL() << "an unstable run finished";
+    } catch (const RunError& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("particle 1"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("step "), std::string::npos) << msg;
+    }
+}
+
+// Gershgorin's bound is exact for one anchor spring (ω² = ks/m) and for two equal masses on
+// one spring (ω² = 2ks/m = ks/μ).
+TEST(Advisories, StiffestOmega) {
+    Scene s = load_scene_string(R"(
+[time]
+h = 0.01
+duration = 1.0
+[[particles]]
+pos = [1.0, 1.0]
+mass = 2.0
+[[forces.anchor]]
+particle = 0
+anchor = [0.0, 1.0]
+ks = 50.0
+)",
+                                "a.toml");
+    EXPECT_DOUBLE_EQ(stiffest_omega(s), 5.0);
+    s.forces.anchors.clear();
+    s.particles.push_back(s.particles[0]);
+    s.forces.springs.push_back({0, 1, 50.0, 1.0, 0.0});
+    EXPECT_DOUBLE_EQ(stiffest_omega(s), std::sqrt(2.0 * 50.0 / 2.0));
+    // hω = 0.05: no warning for verlet; euler warns only once the energy growth is material.
+    for (const Advisory& a : advisories(s)) EXPECT_FALSE(a.warning) << a.text;
+}
+
+// hω ≥ 2 for the stiffest spring is warned for Verlet; below it is not.
+TEST(Advisories, WarnsAtStabilityLimit) {
+    auto scene_with_h = [](double h) {
+        return load_scene_string("[time]\nh = " + std::to_string(h) + R"(
+duration = 10.0
+[[particles]]
+pos = [1.0, 1.0]
+[[forces.anchor]]
+particle = 0
+anchor = [0.0, 1.0]
+ks = 100.0
+)",
+                                 "a.toml");
+    };
+    auto warns = [](const Scene& s) {
+        bool w = false;
+        for (const Advisory& a : advisories(s)) w |= a.warning;
+        return w;
+    };
+    EXPECT_FALSE(warns(scene_with_h(0.199))); // hω = 1.99
+    EXPECT_TRUE(warns(scene_with_h(0.201)));  // hω = 2.01
+}
+
+TEST(Summary, JsonHasTheDocumentedKeys) {
+    const RunSummary r = run_scene(load_scene_file(test::scene_path("pendulum_10.toml")), {});
+    const std::string j = summary_json(r);
+    for (const char* key : {"\"steps\"", "\"final_time\"", "\"state_hash\"", "\"energy_initial\"", "\"energy_final\"",
+                            "\"period_numeric\"", "\"period_exact\"", "\"period_small_angle\""})
+        EXPECT_NE(j.find(key), std::string::npos) << key;
+}
+
+} // namespace
+} // namespace vbx
