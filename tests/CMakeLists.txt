@@ -19,3 +19,7 @@ foreach(name IN LISTS VERLETBOX_TESTS)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
 add_dependencies(test_cli verletbox)
+
+# Every verletbox command shown in the README runs as shown.
+add_test(NAME readme_commands
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.sh ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:verletbox>)

@@ -74,6 +74,28 @@ TEST(Verlet, SecondOrderStartIsExactOnProjectile) {
     EXPECT_NEAR(st.v[0], v0 - g * t, 1e-9);                     // reconstructed v: (x_i - x_{i-1})/h
 }
 
+// Fitted order on the projectile: the slides' start is first order (its error is exactly
+// g h t / 2, so the fit gives 1 to rounding); the second-order start has no truncation error
+// at all on a quadratic, so there is no slope to fit, only rounding. Rounding in the two-step
+// form 2x_i - x_{i-1} acts like a velocity error that accumulates: bounded by n² ε |x|max.
+TEST(Verlet, ProjectileOrderSlidesOneSecondOrderExact) {
+    const double g = 9.81, T = 2.0;
+    std::vector<double> hs, slides, second;
+    for (int n : {100, 200, 400, 800, 1600}) {
+        const double h = T / n, exact = 3.0 * T - 0.5 * g * T * T;
+        hs.push_back(h);
+        slides.push_back(std::abs(
+            integrate(Projectile{g}, settings(Method::verlet, VerletStart::slides), h, n, 0.0, 3.0).x[0] - exact));
+        second.push_back(std::abs(integrate(Projectile{g}, settings(Method::verlet), h, n, 0.0, 3.0).x[0] - exact));
+    }
+    EXPECT_NEAR(fitted_order(hs, slides), 1.0, 1e-6);
+    for (std::size_t i = 0; i < hs.size(); ++i) {
+        const double n = T / hs[i];
+        EXPECT_LT(second[i], n * n * 2.2e-16 * 20.0) << "n = " << n; // |x| ≤ 20 m here
+        EXPECT_LT(second[i], 1e-6 * slides[i]);
+    }
+}
+
 // The minus sign in x_{i+1} = 2x_i - x_{i-1} (the slide's "+" is a typo): at rest with no force
 // a particle must stay put; with the slide's sign it would run away as 3^n.
 TEST(Verlet, TaylorSignKeepsRestingParticleAtRest) {

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Runs every `build/release/verletbox …` command shown in README.md with the binary under test,
+# in a scratch folder that sees the repository's scenes/. Each must exit 0.
+set -euo pipefail
+readme="$1"; exe="$2"; repo="$(dirname "$readme")"
+work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
+ln -s "$repo/scenes" "$work/scenes"; mkdir -p "$work/out"
+count=0
+while IFS= read -r line; do
+  cmd="${line%%#*}"                       # drop a trailing comment
+  cmd="${cmd/build\/release\/verletbox/$exe}"
+  echo "+ $cmd"
+  (cd "$work" && eval "$cmd" >/dev/null)
+  count=$((count + 1))
+done < <(grep -E '^build/release/verletbox ' "$readme")
+(( count >= 4 )) || { echo "found only $count README commands"; exit 1; }
+grep -q '^0.3,0,0,1.2,0,2$' "$work/out/exercise3.csv"   # the README's exercise 3 output
+echo "readme: $count commands ran"
