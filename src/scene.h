@@ -31,6 +31,12 @@ struct RenderDef {
     ColorMode color = ColorMode::particle;
 };
 
+/// Where `run` writes when no flag says otherwise; paths relative to the current directory.
+struct OutputDef {
+    std::string state_csv;    // empty: none
+    std::string summary_json; // empty: none
+};
+
 struct Scene {
     std::string source = "<scene>";     // file name, for messages
     double width = 10.0, height = 10.0; // world window [0, width] × [0, height], m, y up
@@ -42,6 +48,7 @@ struct Scene {
     ForceSet forces;
     std::optional<PendulumDef> pendulum; // a 1-DOF angle scene instead of particles
     std::optional<RenderDef> render;
+    OutputDef output;
 
     /// Number of steps the duration needs, rounded to the nearest whole step.
     std::int64_t steps() const;

@@ -273,6 +273,14 @@ void read_render(Fields& top, Scene& s) {
     s.render = r;
 }
 
+void read_output(Fields& top, Scene& s) {
+    auto f = top.table("output");
+    if (!f) return;
+    s.output.state_csv = f->string("state_csv", "");
+    s.output.summary_json = f->string("summary_json", "");
+    f->finish();
+}
+
 Scene read_scene(const toml::table& root, const std::string& name) {
     Scene s;
     s.source = name;
@@ -291,6 +299,7 @@ Scene read_scene(const toml::table& root, const std::string& name) {
     read_forces(top, s);
     read_pendulum(top, s);
     read_render(top, s);
+    read_output(top, s);
     if (s.particles.empty() && !s.pendulum) top.fail_table("the scene declares no [[particles]] and no [pendulum]");
     check_integrator_fits_forces(top, s);
     top.finish();

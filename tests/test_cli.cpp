@@ -105,6 +105,19 @@ TEST_F(Cli, NonFiniteRunExitsThreeAndLeavesNoPartialFile) {
     EXPECT_EQ(files_in_dir(), 1u);
 }
 
+// [output] in the scene names the files when no flag does; a flag wins over it.
+TEST_F(Cli, OutputBlockGivesDefaultPaths) {
+    const fs::path scene = dir_ / "out.toml";
+    std::ofstream(scene) << "[time]\nh = 0.1\nduration = 0.3\n[[particles]]\npos = [0.0, 0.0]\n"
+                            "[output]\nstate_csv = \""
+                         << (dir_ / "from_scene.csv").string() << "\"\n";
+    ASSERT_EQ(run("run -q " + scene.string()).code, 0);
+    EXPECT_TRUE(fs::exists(dir_ / "from_scene.csv"));
+    ASSERT_EQ(run("run -q " + scene.string() + " --state-csv " + (dir_ / "from_flag.csv").string()).code, 0);
+    EXPECT_TRUE(fs::exists(dir_ / "from_flag.csv"));
+    EXPECT_EQ(files_in_dir(), 3u);
+}
+
 TEST_F(Cli, CheckDescribesTheScene) {
     const Result r = run("check " + vbx::test::scene_path("damped_spring.toml"));
     ASSERT_EQ(r.code, 0) << r.out;

@@ -148,28 +148,18 @@ class Order : public ::testing::TestWithParam<OrderCase> {};
 TEST_P(Order, MatchesTheory) {
     const OrderCase& c = GetParam();
     const double T = 5.0, x0 = 1.0, v0 = 0.5;
-    Oscillator osc{2.0, c.zeta};
+    const Oscillator osc{2.0, c.zeta}; // the truth
     IntegratorSettings s = settings(c.method, c.start);
-    if (c.method == Method::verlet_viscous) {
-        // verlet-viscous supplies the drag itself: δ = γh with γ = 2ζω, on the undamped spring.
-        Oscillator spring{osc.omega, 0.0};
-        std::vector<double> hs, errs;
-        for (int k = 0; k < 5; ++k) {
-            const std::int64_t n = static_cast<std::int64_t>(c.base_steps) << k;
-            const double h = T / static_cast<double>(n);
-            s.delta = 2.0 * c.zeta * osc.omega * h;
-            hs.push_back(h);
-            errs.push_back(std::abs(integrate(spring, s, h, n, x0, v0).x[0] - osc.exact(x0, v0, T)));
-        }
-        EXPECT_NEAR(fitted_order(hs, errs), c.expected, 0.1);
-        return;
-    }
+    // verlet-viscous supplies the drag itself (δ = γh, γ = 2ζω) and integrates the undamped spring.
+    const bool viscous = c.method == Method::verlet_viscous;
+    const Oscillator integrated{osc.omega, viscous ? 0.0 : c.zeta};
     std::vector<double> hs, errs;
     for (int k = 0; k < 5; ++k) {
         const std::int64_t n = static_cast<std::int64_t>(c.base_steps) << k;
         const double h = T / static_cast<double>(n);
+        if (viscous) s.delta = 2.0 * c.zeta * osc.omega * h;
         hs.push_back(h);
-        errs.push_back(std::abs(integrate(osc, s, h, n, x0, v0).x[0] - osc.exact(x0, v0, T)));
+        errs.push_back(std::abs(integrate(integrated, s, h, n, x0, v0).x[0] - osc.exact(x0, v0, T)));
     }
     EXPECT_NEAR(fitted_order(hs, errs), c.expected, 0.1) << "errors " << errs.front() << " .. " << errs.back();
 }

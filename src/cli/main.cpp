@@ -38,8 +38,11 @@ struct RunArgs {
     bool quiet = false;
 };
 
-int run(const RunArgs& args) {
+int run(RunArgs args) {
     const vbx::Scene scene = vbx::load_scene_file(args.scene);
+    // The scene's [output] paths stand in for flags that were not given.
+    if (args.state_csv.empty()) args.state_csv = scene.output.state_csv;
+    if (args.summary_json.empty()) args.summary_json = scene.output.summary_json;
     if (args.duration && !(std::isfinite(*args.duration) && *args.duration > 0.0)) {
         fmt::print(stderr, "verletbox: --duration must be a positive number of seconds\n");
         return kExitScene;
