@@ -30,7 +30,11 @@ endif()
 
 add_library(verletbox_lib STATIC
   src/atomic_file.cpp
+  src/grid.cpp
+  src/relax.cpp
+  src/thread_pool.cpp
   src/advisories.cpp
+  src/bench.cpp
   src/forces.cpp
   src/integrators.cpp
   src/pendulum.cpp

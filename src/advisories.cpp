@@ -68,6 +68,15 @@ std::vector<std::string> describe(const Scene& s) {
     if (!f.springs.empty()) names.push_back(fmt::format("{} particle spring(s)", f.springs.size()));
     out.push_back("forces: " + (names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", "))));
     out.push_back(fmt::format("velocity needed by forces: {}", f.needs_velocity() ? "yes" : "no"));
+    if (const auto& c = s.collisions) {
+        out.push_back(fmt::format("collisions: {} {} pass(es) per step, {} split, {} broad phase{}{}",
+                                  c->passes, c->mode == RelaxMode::jacobi ? "jacobi" : "gauss-seidel",
+                                  c->split == MassSplit::mass ? "mass" : "equal",
+                                  c->broad_phase == BroadPhase::grid ? "grid" : "all-pairs",
+                                  c->circles ? "" : ", circles off", c->window ? ", window clamp" : ""));
+    } else {
+        out.push_back("collisions: none");
+    }
     return out;
 }
 
@@ -95,13 +104,32 @@ std::vector<Advisory> advisories(const Scene& s) {
         return out;
     }
     if (const double w = stiffest_omega(s); w > 0.0) oscillator("stiffest spring", w);
-    if (const double travel = fastest_travel_per_radius(s); travel > 0.0)
-        // Travel beyond a radius per step lets circles pass through each other; without a
-        // collision stage nothing collides, so it is information, not a warning.
-        out.push_back({fmt::format("fastest circle: up to {:.3g} radius per step (sqrt(v0^2 + 2|g|H) h / r); "
-                                   "no collisions are declared, so nothing can tunnel",
-                                   travel),
-                       false});
+    const bool colliding = s.collisions && s.collisions->circles;
+    if (const double travel = fastest_travel_per_radius(s); travel > 0.0) {
+        // A circle that moves more than its radius per step can pass through another one
+        // between two steps (relaxation only sees overlaps at the end of a step).
+        if (colliding)
+            out.push_back({fmt::format("fastest circle: up to {:.3g} radius per step (sqrt(v0^2 + 2|g|H) h / r); "
+                                       "above 1 a circle can tunnel through others",
+                                       travel),
+                           travel > 1.0});
+        else
+            out.push_back({fmt::format("fastest circle: up to {:.3g} radius per step; no circle collisions are "
+                                       "declared, so nothing can tunnel",
+                                       travel),
+                           false});
+    }
+    if (s.collisions && s.collisions->window)
+        for (std::size_t i = 0; i < s.particles.size(); ++i) {
+            const ParticleDef& p = s.particles[i];
+            if (!p.fixed && (2.0 * p.radius > s.width || 2.0 * p.radius > s.height)) {
+                out.push_back({fmt::format("particle {} (r = {:g} m) is wider than the window: the clamp holds its "
+                                           "centre at the middle of the window in that direction",
+                                           i, p.radius),
+                               true});
+                break;
+            }
+        }
     // Linear drag c/m acts like y' = -(c/m) y: explicit steps need h c/m < 2.
     if (s.forces.viscosity) {
         double worst = 0.0;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "collision_def.h"
 #include "forces.h"
 #include "integrators.h"
 #include "pendulum.h"
@@ -47,6 +48,7 @@ struct Scene {
     std::vector<ParticleDef> particles;
     ForceSet forces;
     std::optional<PendulumDef> pendulum; // a 1-DOF angle scene instead of particles
+    std::optional<CollisionDef> collisions;
     std::optional<RenderDef> render;
     OutputDef output;
 

@@ -73,13 +73,19 @@ void read_particles(Fields& top, Scene& s) {
         if (kind == "single") {
             emit(f.vec2("pos", std::nullopt, kCoordinate));
         } else if (kind == "grid") {
-            // Centres origin + (i·dx, j·dy), i fastest: ids run along rows.
+            // Centres origin + (i·dx, j·dy), i fastest: ids run along rows; `jitter` moves each
+            // by a seeded uniform offset in [-jitter, jitter]² (a perfect lattice stacks in columns).
             const Vec2 origin = f.vec2("origin", std::nullopt, kCoordinate);
             const Vec2 spacing = f.vec2("spacing", std::nullopt, Range{0.0, 1e6, true});
+            const double jitter = f.number("jitter", 0.0, Range{0.0, 1e6});
+            Rng rng(static_cast<std::uint64_t>(f.integer("seed", 1, 0, INT64_MAX)));
             const std::int64_t nx = shape.per_row;
-            for (std::int64_t k = 0; k < count; ++k)
-                emit({origin.x + static_cast<double>(k % nx) * spacing.x,
-                      origin.y + static_cast<double>(k / nx) * spacing.y});
+            for (std::int64_t k = 0; k < count; ++k) {
+                const double jx = jitter > 0.0 ? rng.uniform(-jitter, jitter) : 0.0;
+                const double jy = jitter > 0.0 ? rng.uniform(-jitter, jitter) : 0.0;
+                emit({origin.x + static_cast<double>(k % nx) * spacing.x + jx,
+                      origin.y + static_cast<double>(k / nx) * spacing.y + jy});
+            }
         } else if (kind == "line") {
             // count centres evenly from `from` to `to`, both ends included.
             const Vec2 a = f.vec2("from", std::nullopt, kCoordinate), b = f.vec2("to", std::nullopt, kCoordinate);
@@ -182,7 +188,8 @@ void read_forces(Fields& top, Scene& s) {
 void read_time(Fields& top, Scene& s) {
     auto t = top.table("time");
     if (!t) top.fail_table("missing required table [time] (h or fps, and duration)");
-    s.substeps = static_cast<int>(t->integer("substeps", 1, 1, 10'000));
+    // Collisions want several short steps per frame (substeps beat passes): 8 by default.
+    s.substeps = static_cast<int>(t->integer("substeps", top.has("collisions") ? 8 : 1, 1, 10'000));
     const auto h = t->optional_number("h", Range{0.0, 10.0, true});
     const auto fps = t->optional_number("fps", Range{0.0, 1e6, true});
     if (h && fps) t->fail("fps", "give either h or fps, not both");
@@ -273,6 +280,30 @@ void read_render(Fields& top, Scene& s) {
     s.render = r;
 }
 
+void read_collisions(Fields& top, Scene& s) {
+    auto f = top.table("collisions");
+    if (!f) return;
+    CollisionDef c;
+    c.passes = static_cast<int>(f->integer("passes", 1, 1, 1000));
+    c.mode = f->choice("mode", "gauss-seidel", {"jacobi", "gauss-seidel"}) == "jacobi" ? RelaxMode::jacobi
+                                                                                       : RelaxMode::gauss_seidel;
+    c.split = f->choice("split", "equal", {"equal", "mass"}) == "mass" ? MassSplit::mass : MassSplit::equal;
+    c.broad_phase = f->choice("broad_phase", "grid", {"grid", "all-pairs"}) == "all-pairs" ? BroadPhase::all_pairs
+                                                                                          : BroadPhase::grid;
+    c.circles = f->boolean("circles", true);
+    c.window = f->boolean("window", true);
+    constexpr std::size_t kAllPairsLimit = 50'000;
+    if (c.broad_phase == BroadPhase::all_pairs && s.particles.size() > kAllPairsLimit)
+        f->fail("broad_phase", fmt::format("all-pairs is O(N^2), the test oracle: at most {} circles (the scene has {})",
+                                           kAllPairsLimit, s.particles.size()));
+    if (s.integrator.method == Method::staggered)
+        f->fail_table("'staggered' keeps two interleaved half-step states that relaxation cannot move "
+                      "consistently; use a Verlet-family method (positions carry the velocity)");
+    if (s.pendulum) f->fail_table("a pendulum scene has no circles to collide");
+    f->finish();
+    s.collisions = c;
+}
+
 void read_output(Fields& top, Scene& s) {
     auto f = top.table("output");
     if (!f) return;
@@ -287,7 +318,6 @@ Scene read_scene(const toml::table& root, const std::string& name) {
     Fields top(root, "", name);
     top.string("name", ""); // free text, for people
     top.string("description", "");
-    if (top.has("collisions")) top.fail("collisions", "collisions are not available in this version of verletbox");
     if (auto w = top.table("world")) {
         s.width = w->number("width", 10.0, kWorldSize);
         s.height = w->number("height", 10.0, kWorldSize);
@@ -298,6 +328,7 @@ Scene read_scene(const toml::table& root, const std::string& name) {
     read_particles(top, s);
     read_forces(top, s);
     read_pendulum(top, s);
+    read_collisions(top, s);
     read_render(top, s);
     read_output(top, s);
     if (s.particles.empty() && !s.pendulum) top.fail_table("the scene declares no [[particles]] and no [pendulum]");

@@ -56,7 +56,7 @@ bool is_frame(std::int64_t step, std::int64_t total, int substeps) { return step
 
 RunSummary run_world(const Scene& s, const RunOptions& o) {
     RunSummary r;
-    World world(s);
+    World world(s, o.threads);
     const std::int64_t total = total_steps(s, o);
     std::unique_ptr<AtomicFile> csv;
     auto write_frame = [&] {
@@ -88,6 +88,8 @@ RunSummary run_world(const Scene& s, const RunOptions& o) {
     r.particles = world.size();
     r.force_evaluations = world.force_evaluations();
     r.state_hash = world.state_hash();
+    r.kinetic_energy = world.kinetic_energy();
+    if (s.collisions) r.overlaps = world.overlap_stats();
     if (csv) csv->commit();
     return r;
 }
@@ -128,6 +130,7 @@ RunSummary run_pendulum(const Scene& s, const RunOptions& o) {
     }
     r.wall_seconds = seconds_since(start);
     r.energy_final = scale * pendulum_energy(sys.g_over_l, st.x[0], st.v[0]);
+    r.kinetic_energy = 0.5 * scale * st.v[0] * st.v[0];
     r.steps = st.step;
     r.final_time = st.t;
     r.particles = 1;
@@ -171,8 +174,16 @@ std::string summary_json(const RunSummary& r) {
                        json_number(r.final_time), r.state_hash);
     out += fmt::format("  \"energy_initial\": {},\n  \"energy_final\": {},\n", json_number(r.energy_initial),
                        json_number(r.energy_final));
-    out += fmt::format("  \"force_evaluations\": {},\n  \"wall_time_s\": {}", r.force_evaluations,
-                       json_number(r.wall_seconds));
+    out += fmt::format("  \"force_evaluations\": {},\n  \"wall_time_s\": {},\n  \"kinetic_energy\": {}",
+                       r.force_evaluations, json_number(r.wall_seconds), json_number(r.kinetic_energy));
+    if (r.overlaps) {
+        const OverlapStats& o = *r.overlaps;
+        out += fmt::format(",\n  \"max_overlap\": {},\n  \"mean_overlap\": {},\n", json_number(o.max_overlap),
+                           json_number(o.mean_overlap));
+        out += fmt::format("  \"max_overlap_radius_fraction\": {},\n  \"mean_overlap_radius_fraction\": {},\n",
+                           json_number(o.max_overlap_fraction), json_number(o.mean_overlap_fraction));
+        out += fmt::format("  \"overlapping_pairs\": {},\n  \"contacts\": {}", o.overlapping, o.contacts);
+    }
     if (r.pendulum) {
         const PendulumResult& p = *r.pendulum;
         out += fmt::format(",\n  \"period_numeric\": {},\n  \"period_numeric_crossings\": {},\n",

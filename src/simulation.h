@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "relax.h"
 #include "scene.h"
 
 namespace vbx {
@@ -13,6 +14,7 @@ struct RunOptions {
     std::optional<double> duration; // overrides the scene's, s
     std::string state_csv;          // empty: no state file
     bool progress = false;          // a progress line on stderr (the CLI sets it on terminals)
+    unsigned threads = 1;           // collision-stage threads; results are the same for any count
 };
 
 struct PendulumResult {
@@ -33,6 +35,8 @@ struct RunSummary {
     std::int64_t force_evaluations = 0;
     double wall_seconds = 0.0;
     std::optional<PendulumResult> pendulum;
+    std::optional<OverlapStats> overlaps; // scenes with collisions: at the end of the run
+    double kinetic_energy = 0.0;          // J, at the end
 };
 
 /// Run the scene to its end. Throws RunError on non-finite state, std::runtime_error on I/O.

@@ -9,8 +9,10 @@
 
 namespace vbx {
 
-World::World(const Scene& scene)
-    : settings_(scene.integrator), h_(scene.h), forces_(scene.forces), state_(2 * scene.particles.size()) {
+World::World(const Scene& scene, unsigned threads)
+    : settings_(scene.integrator), h_(scene.h), forces_(scene.forces), state_(2 * scene.particles.size()),
+      collisions_(scene.collisions), width_(scene.width), height_(scene.height),
+      pool_(std::make_unique<ThreadPool>(std::max(1u, threads))) {
     const std::size_t n = scene.particles.size();
     mass_.reserve(n);
     inv_mass_.reserve(n);
@@ -28,8 +30,17 @@ World::World(const Scene& scene)
         radius_.push_back(p.radius);
         group_.push_back(p.group);
         fixed_.push_back(p.fixed ? 1 : 0);
+        max_diameter_ = std::max(max_diameter_, 2.0 * p.radius);
     }
+    // Share weights of the relaxation: 1 (equal split) or 1/m (mass split); 0 for static circles.
+    const bool by_mass = collisions_ && collisions_->split == MassSplit::mass;
+    share_weight_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) share_weight_[i] = fixed_[i] ? 0.0 : (by_mass ? inv_mass_[i] : 1.0);
+    bodies_.body.resize(n);
+    bodies_.id.resize(n);
 }
+
+World::~World() = default;
 
 void World::acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) {
     std::fill(a.begin(), a.end(), 0.0);
@@ -43,13 +54,83 @@ void World::acceleration(double t, std::span<const double> x, std::span<const do
 
 void World::step() {
     integrate();
-    // Collision stages (relaxation passes, window clamp) join here in a later version.
+    if (collisions_) resolve_collisions();
     check_finite();
 }
 
 void World::integrate() {
     vbx::step(settings_, h_, *this, state_);
     velocity_synced_ = velocity_is_state(settings_.method);
+}
+
+// The collision stage: bin the circles, copy them out in grid order (neighbours close in
+// memory), relax and clamp `passes` times, and write the moved positions back.
+void World::resolve_collisions() {
+    const CollisionDef& c = *collisions_;
+    const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
+    if (grid) grid_.build(state_.x, width_, height_, max_diameter_, pool_.get());
+    gather(grid ? grid_.order().data() : nullptr);
+    for (int pass = 0; pass < c.passes; ++pass) {
+        if (c.circles) {
+            if (grid)
+                relax_pass(c.mode, grid_, bodies_, *pool_);
+            else
+                relax_pass_all_pairs(c.mode, bodies_);
+        }
+        if (c.window) clamp_to_window(bodies_, width_, height_, *pool_);
+    }
+    scatter();
+}
+
+// Split [0, n) into contiguous chunks for the pool; each index is handled by exactly one task,
+// so results do not depend on the count.
+template <class Fn>
+void World::parallel_chunks(std::size_t n, Fn&& fn) {
+    const std::size_t tasks = std::min<std::size_t>(pool_->threads(), std::max<std::size_t>(1, n / 8192));
+    pool_->run(tasks, [&](std::size_t t) { fn(t * n / tasks, (t + 1) * n / tasks); });
+}
+
+void World::gather(const std::uint32_t* order) {
+    parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::uint32_t i = order ? order[k] : static_cast<std::uint32_t>(k);
+            bodies_.id[k] = i;
+            bodies_.body[k] = {state_.x[2 * i], state_.x[2 * i + 1], radius_[i], share_weight_[i]};
+        }
+    });
+}
+
+void World::scatter() {
+    // Positions moved by relaxation carry their velocity change with them: implicitly for the
+    // Verlet family (x - x_prev), explicitly (v += Δx/h) for methods that keep v.
+    const Method m = settings_.method;
+    std::vector<double>* v = m == Method::leapfrog ? &state_.v_prev : velocity_is_state(m) ? &state_.v : nullptr;
+    parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::size_t i = bodies_.id[k];
+            const Body& b = bodies_.body[k];
+            if (v) {
+                (*v)[2 * i] += (b.x - state_.x[2 * i]) / h_;
+                (*v)[2 * i + 1] += (b.y - state_.x[2 * i + 1]) / h_;
+            }
+            state_.x[2 * i] = b.x;
+            state_.x[2 * i + 1] = b.y;
+        }
+    });
+    state_.positions_changed();
+}
+
+OverlapStats World::overlap_stats() {
+    if (!collisions_ || !collisions_->circles) return {};
+    grid_.build(state_.x, width_, height_, max_diameter_, pool_.get());
+    gather(grid_.order().data());
+    return vbx::overlap_stats(grid_, bodies_);
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> World::overlapping_pairs(bool all_pairs) {
+    grid_.build(state_.x, width_, height_, max_diameter_);
+    gather(all_pairs ? nullptr : grid_.order().data());
+    return all_pairs ? vbx::overlapping_pairs_all(bodies_) : vbx::overlapping_pairs(grid_, bodies_);
 }
 
 void World::check_finite() const {

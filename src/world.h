@@ -5,17 +5,26 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+#include <optional>
+
 #include "forces.h"
+#include "grid.h"
 #include "integrators.h"
+#include "relax.h"
 #include "scene.h"
+#include "thread_pool.h"
 
 namespace vbx {
 
 class World {
 public:
-    explicit World(const Scene& scene);
+    /// `threads`: worker threads for the collision stages (results do not depend on it).
+    explicit World(const Scene& scene, unsigned threads = 1);
+    ~World();
 
-    /// One step h: integrate the declared forces, then check that the state is finite.
+    /// One step h: integrate the declared forces, relax overlaps and clamp to the window (when
+    /// the scene declares collisions), then check that the state is finite.
     void step();
 
     std::size_t size() const { return mass_.size(); }
@@ -30,6 +39,11 @@ public:
     std::span<const std::uint8_t> fixed() const { return fixed_; }
 
     double kinetic_energy();
+    /// Overlaps and contacts of the current state (none without collisions).
+    OverlapStats overlap_stats();
+    /// The overlapping pairs, found by the grid or by all pairs: the broad phase's oracle.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping_pairs(bool all_pairs);
+    unsigned threads() const { return pool_->threads(); }
     double potential_energy() const;
     /// FNV-1a over the raw bits of positions and velocities at the current time.
     std::string state_hash();
@@ -39,7 +53,12 @@ public:
 
 private:
     void integrate();
+    void resolve_collisions();
+    void gather(const std::uint32_t* order); // state → bodies_ in `order` (null: id order)
+    void scatter();                          // bodies_ → state, carrying the velocity change
     void check_finite() const;
+    template <class Fn>
+    void parallel_chunks(std::size_t n, Fn&& fn);
 
     IntegratorSettings settings_;
     double h_;
@@ -49,6 +68,13 @@ private:
     std::vector<double> mass_, inv_mass_, radius_;
     std::vector<std::uint32_t> group_;
     std::vector<std::uint8_t> fixed_;
+    std::vector<double> share_weight_; // relaxation: 1 or 1/m, 0 for static circles
+
+    std::optional<CollisionDef> collisions_;
+    double width_, height_, max_diameter_ = 0.0;
+    std::unique_ptr<ThreadPool> pool_;
+    UniformGrid grid_;
+    RelaxBodies bodies_;
 };
 
 } // namespace vbx

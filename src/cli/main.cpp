@@ -14,9 +14,11 @@
 
 #include "advisories.h"
 #include "atomic_file.h"
+#include "bench.h"
 #include "errors.h"
 #include "scene_load.h"
 #include "simulation.h"
+#include "thread_pool.h"
 
 namespace {
 
@@ -35,8 +37,36 @@ int check(const std::string& path) {
 struct RunArgs {
     std::string scene, state_csv, summary_json;
     std::optional<double> duration;
+    unsigned threads = 0; // 0: all hardware threads
     bool quiet = false;
 };
+
+unsigned thread_count(unsigned asked) { return asked == 0 ? vbx::ThreadPool::hardware_threads() : asked; }
+
+struct BenchArgs {
+    std::string scene;
+    std::int64_t frames = 60;
+    std::vector<unsigned> threads; // empty: all hardware threads
+    int repeat = 1;
+};
+
+int bench(const BenchArgs& args) {
+    const vbx::Scene scene = vbx::load_scene_file(args.scene);
+    if (scene.pendulum) {
+        fmt::print(stderr, "{}: bench runs particle scenes; a pendulum scene has no world to time\n", args.scene);
+        return kExitScene;
+    }
+    std::vector<unsigned> counts = args.threads;
+    if (counts.empty()) counts.push_back(vbx::ThreadPool::hardware_threads());
+    fmt::print("{}\n", vbx::kBenchHeader);
+    std::fflush(stdout);
+    for (int r = 0; r < args.repeat; ++r)
+        for (unsigned t : counts) {
+            fmt::print("{}\n", vbx::bench_csv_row(vbx::bench_scene(scene, args.frames, thread_count(t))));
+            std::fflush(stdout);
+        }
+    return 0;
+}
 
 int run(RunArgs args) {
     const vbx::Scene scene = vbx::load_scene_file(args.scene);
@@ -54,6 +84,7 @@ int run(RunArgs args) {
     options.duration = args.duration;
     options.state_csv = args.state_csv;
     options.progress = !args.quiet && ::isatty(STDERR_FILENO);
+    options.threads = thread_count(args.threads);
     const vbx::RunSummary summary = vbx::run_scene(scene, options);
 
     const std::string json = vbx::summary_json(summary);
@@ -86,7 +117,19 @@ int main(int argc, char** argv) {
     run_cmd->add_option("--state-csv", run_args.state_csv, "Write t,id,x,y,vx,vy per particle per frame");
     run_cmd->add_option("--summary-json", run_args.summary_json, "Write the run summary as JSON ('-': stdout)");
     run_cmd->add_option("--duration", run_args.duration, "Override the scene's duration, s");
+    run_cmd->add_option("--threads", run_args.threads, "Threads for the collision stages (default: all)")
+        ->check(CLI::Range(1u, 256u));
     run_cmd->add_flag("--quiet,-q", run_args.quiet, "No progress line and no closing summary line");
+
+    BenchArgs bench_args;
+    auto* bench_cmd = app.add_subcommand("bench", "Time a scene and print CSV: one row per run");
+    bench_cmd->add_option("scene", bench_args.scene, "Scene file (TOML)")->required();
+    bench_cmd->add_option("--frames", bench_args.frames, "Frames to run (default 60)")->check(CLI::Range(1, 1000000));
+    bench_cmd->add_option("--threads", bench_args.threads, "Thread counts, e.g. --threads 1,2 (default: all)")
+        ->delimiter(',')
+        ->check(CLI::Range(1u, 256u));
+    bench_cmd->add_option("--repeat", bench_args.repeat, "Runs of each thread count (default 1)")
+        ->check(CLI::Range(1, 1000));
 
     try {
         app.parse(argc, argv);
@@ -100,11 +143,12 @@ int main(int argc, char** argv) {
     try {
         if (*check_cmd) return check(check_path);
         if (*run_cmd) return run(run_args);
+        if (*bench_cmd) return bench(bench_args);
     } catch (const vbx::SceneError& e) {
         fmt::print(stderr, "{}\n", e.what());
         return kExitScene;
     } catch (const vbx::RunError& e) {
-        fmt::print(stderr, "{}: run stopped: {}\n", run_args.scene, e.what());
+        fmt::print(stderr, "{}: run stopped: {}\n", *bench_cmd ? bench_args.scene : run_args.scene, e.what());
         return kExitRun;
     } catch (const std::exception& e) {
         fmt::print(stderr, "verletbox: {}\n", e.what());

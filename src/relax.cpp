@@ -1,0 +1,326 @@
+#include "relax.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "rng.h"
+
+namespace vbx {
+
+namespace {
+
+/// The correction of an overlapping pair: circle i moves by  w_i·f·(dx, dy)  and circle j by
+/// -w_j·f·(dx, dy), where d = c_j - c_i and f = δ / (‖d‖ (w_i + w_j)), δ = ‖d‖ - r_i - r_j < 0.
+/// That is  s_i δ û  with û = d/‖d‖ and s_i = w_i/(w_i + w_j): one division for both.
+/// False when the circles do not overlap or neither can move.
+inline bool correction(const RelaxBodies& b, std::size_t i, std::size_t j, double& dx, double& dy, double& f) {
+    const Body& p = b.body[i];
+    const Body& q = b.body[j];
+    dx = q.x - p.x;
+    dy = q.y - p.y;
+    const double reach = p.r + q.r;
+    const double d2 = dx * dx + dy * dy;
+    if (!(d2 < reach * reach)) return false;
+    const double wsum = p.w + q.w;
+    if (!(wsum > 0.0)) return false;
+    double dist = std::sqrt(d2);
+    if (!(dist > 0.0)) { // coincident centres: a fixed unit direction for the pair, never 0/0
+        coincident_direction(std::min(b.id[i], b.id[j]), std::max(b.id[i], b.id[j]), dx, dy);
+        if (b.id[i] > b.id[j]) {
+            dx = -dx;
+            dy = -dy;
+        }
+        dist = 1.0; // (dx, dy) is already a unit vector; δ = -reach
+        f = -reach / wsum;
+        return true;
+    }
+    f = (dist - reach) / (dist * wsum);
+    return true;
+}
+
+inline void push_pair(RelaxBodies& b, std::size_t i, std::size_t j) {
+    double dx, dy, f;
+    if (!correction(b, i, j, dx, dy, f)) return;
+    Body& p = b.body[i];
+    Body& q = b.body[j];
+    p.x += p.w * f * dx;
+    p.y += p.w * f * dy;
+    q.x -= q.w * f * dx;
+    q.y -= q.w * f * dy;
+}
+
+// The masked form of `correction` for the hot loops: the same f where the pair overlaps and can
+// move, 0 elsewhere, with no branch on the outcome (in a dense pile it is a coin flip).
+// Coincident centres (d = 0) return false; the caller takes the exact path for them.
+inline bool masked_factor(const Body& p, const Body& q, double& dx, double& dy, double& f) {
+    dx = q.x - p.x;
+    dy = q.y - p.y;
+    const double d2 = dx * dx + dy * dy;
+    if (d2 == 0.0) [[unlikely]]
+        return false;
+    const double reach = p.r + q.r, wsum = p.w + q.w;
+    const double hit = static_cast<double>((d2 < reach * reach) & (wsum > 0.0));
+    const double dist = std::sqrt(d2);
+    f = hit * (dist - reach) / (dist * (wsum > 0.0 ? wsum : 1.0));
+    return true;
+}
+
+/// Rows split into blocks holding about equal numbers of circles (piles fill few rows).
+/// Which block a row lands in never changes a result: rows are independent within a stage.
+std::vector<int> balanced_rows(const UniformGrid& g, int first, int step, const ThreadPool& pool) {
+    const auto start = g.cell_start();
+    const int nx = g.nx();
+    std::vector<int> rows;
+    for (int y = first; y < g.ny(); y += step) rows.push_back(y);
+    std::size_t total = 0;
+    for (int y : rows) total += start[static_cast<std::size_t>(y + 1) * nx] - start[static_cast<std::size_t>(y) * nx];
+    const std::size_t tasks = std::max<std::size_t>(1, std::min<std::size_t>(4 * pool.threads(), rows.size()));
+    std::vector<int> bounds{0}; // indices into rows
+    std::size_t seen = 0;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        const int y = rows[r];
+        seen += start[static_cast<std::size_t>(y + 1) * nx] - start[static_cast<std::size_t>(y) * nx];
+        if (seen * tasks >= total * bounds.size() && bounds.size() < tasks) bounds.push_back(static_cast<int>(r + 1));
+    }
+    if (bounds.back() != static_cast<int>(rows.size())) bounds.push_back(static_cast<int>(rows.size()));
+    // Turn row indices back into row numbers: bounds[t] … bounds[t+1] index `rows`.
+    std::vector<int> out;
+    out.reserve(bounds.size() * 2);
+    for (std::size_t t = 0; t + 1 < bounds.size(); ++t) {
+        if (bounds[t] == bounds[t + 1]) continue;
+        out.push_back(rows[static_cast<std::size_t>(bounds[t])]);
+        out.push_back(rows[static_cast<std::size_t>(bounds[t + 1] - 1)] + 1);
+    }
+    return out; // pairs [begin, end) of row numbers, stepping by `step`
+}
+
+// Jacobi, gathered: each circle sums its own corrections from every neighbour in a fixed
+// order (cells row by row, circles in id order), so no two tasks write the same place.
+void jacobi_rows(const UniformGrid& g, RelaxBodies& b, int row0, int row1) {
+    const auto start = g.cell_start();
+    const int nx = g.nx(), ny = g.ny();
+    for (int cy = row0; cy < row1; ++cy) {
+        for (int cx = 0; cx < nx; ++cx) {
+            const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
+            for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
+                double sx = 0.0, sy = 0.0;
+                const double wk = b.body[k].w;
+                if (wk > 0.0) {
+                    for (int ny2 = std::max(cy - 1, 0); ny2 <= std::min(cy + 1, ny - 1); ++ny2) {
+                        const std::size_t row = static_cast<std::size_t>(ny2) * nx;
+                        const std::size_t lo = start[row + std::max(cx - 1, 0)];
+                        const std::size_t hi = start[row + std::min(cx + 1, nx - 1) + 1];
+                        for (std::size_t m = lo; m < hi; ++m) { // three adjacent cells are contiguous
+                            if (m == k) continue;
+                            double dx, dy, f;
+                            if (!masked_factor(b.body[k], b.body[m], dx, dy, f) && !correction(b, k, m, dx, dy, f))
+                                continue;
+                            sx += wk * f * dx;
+                            sy += wk * f * dy;
+                        }
+                    }
+                }
+                b.dx[k] = sx;
+                b.dy[k] = sy;
+            }
+        }
+    }
+}
+
+// Gauss–Seidel over one row: each pair once, the cell's own pairs then the forward
+// neighbours (x+1, y), (x-1, y+1), (x, y+1), (x+1, y+1). Touches rows y and y+1 only.
+// Circle i's corrections against its forward neighbours are summed from its position at the
+// start of its turn and applied at the end; each neighbour moves at once. Keeping i fixed
+// during its turn breaks the chain of dependent square roots and divisions through i.
+void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy) {
+    const auto start = g.cell_start();
+    const int nx = g.nx(), ny = g.ny();
+    auto visit = [&](std::size_t i, const Body& p, std::size_t j, double& sx, double& sy) {
+        Body& q = b.body[j];
+        double dx, dy, f;
+        if (!masked_factor(p, q, dx, dy, f)) { // coincident: the exact, rare path
+            b.body[i].x += sx;
+            b.body[i].y += sy;
+            sx = sy = 0.0;
+            push_pair(b, i, j);
+            return;
+        }
+        sx += p.w * f * dx;
+        sy += p.w * f * dy;
+        q.x -= q.w * f * dx;
+        q.y -= q.w * f * dy;
+    };
+    for (int cx = 0; cx < nx; ++cx) {
+        const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
+        for (std::size_t i = start[c]; i < start[c + 1]; ++i) {
+            const Body p = b.body[i];
+            double sx = 0.0, sy = 0.0;
+            // The rest of this cell and the next one in the row are contiguous.
+            const std::size_t same_hi = start[c + (cx + 1 < nx ? 2 : 1)];
+            for (std::size_t j = i + 1; j < same_hi; ++j) visit(i, p, j, sx, sy);
+            if (cy + 1 < ny) {
+                const std::size_t row = static_cast<std::size_t>(cy + 1) * nx;
+                const std::size_t lo = start[row + std::max(cx - 1, 0)];
+                const std::size_t hi = start[row + std::min(cx + 1, nx - 1) + 1];
+                for (std::size_t j = lo; j < hi; ++j) visit(i, p, j, sx, sy);
+            }
+            b.body[i].x += sx;
+            b.body[i].y += sy;
+        }
+    }
+}
+
+} // namespace
+
+void coincident_direction(std::uint32_t lo, std::uint32_t hi, double& ux, double& uy) {
+    Rng rng((static_cast<std::uint64_t>(lo) << 32) | hi);
+    const double angle = 2.0 * std::numbers::pi * rng.uniform();
+    ux = std::cos(angle);
+    uy = std::sin(angle);
+}
+
+void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool& pool) {
+    if (mode == RelaxMode::jacobi) {
+        const std::vector<int> blocks = balanced_rows(g, 0, 1, pool);
+        b.dx.resize(b.size());
+        b.dy.resize(b.size());
+        pool.run(blocks.size() / 2, [&](std::size_t t) { jacobi_rows(g, b, blocks[2 * t], blocks[2 * t + 1]); });
+        const std::size_t n = b.size(), tasks = std::min<std::size_t>(pool.threads(), std::max<std::size_t>(1, n / 8192));
+        pool.run(tasks, [&](std::size_t t) {
+            for (std::size_t k = t * n / tasks; k < (t + 1) * n / tasks; ++k) {
+                b.body[k].x += b.dx[k];
+                b.body[k].y += b.dy[k];
+            }
+        });
+        return;
+    }
+    // Even rows, then odd rows: rows of one parity touch disjoint row pairs (y, y+1).
+    for (int parity = 0; parity < 2; ++parity) {
+        const std::vector<int> blocks = balanced_rows(g, parity, 2, pool);
+        pool.run(blocks.size() / 2, [&](std::size_t t) {
+            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) gauss_seidel_row(g, b, y);
+        });
+    }
+}
+
+void relax_pass_all_pairs(RelaxMode mode, RelaxBodies& b) {
+    const std::size_t n = b.size();
+    if (mode == RelaxMode::gauss_seidel) {
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = i + 1; j < n; ++j) push_pair(b, i, j);
+        return;
+    }
+    std::vector<double> sx(n, 0.0), sy(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double wi = b.body[i].w;
+        if (wi <= 0.0) continue;
+        for (std::size_t j = 0; j < n; ++j) {
+            double dx, dy, f;
+            if (j == i || !correction(b, i, j, dx, dy, f)) continue;
+            sx[i] += wi * f * dx;
+            sy[i] += wi * f * dy;
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        b.body[i].x += sx[i];
+        b.body[i].y += sy[i];
+    }
+}
+
+void clamp_to_window(RelaxBodies& b, double width, double height, ThreadPool& pool) {
+    const std::size_t n = b.size();
+    const std::size_t tasks = std::min<std::size_t>(std::max<std::size_t>(1, n / 8192), pool.threads());
+    pool.run(tasks, [&](std::size_t t) {
+        for (std::size_t k = t * n / tasks; k < (t + 1) * n / tasks; ++k) {
+            Body& c = b.body[k];
+            if (c.w <= 0.0) continue; // static circles never move
+            if (2.0 * c.r > width || 2.0 * c.r > height) [[unlikely]] {
+                c.x = 2.0 * c.r > width ? 0.5 * width : std::clamp(c.x, c.r, width - c.r);
+                c.y = 2.0 * c.r > height ? 0.5 * height : std::clamp(c.y, c.r, height - c.r);
+                continue;
+            }
+            const double hi_x = width - c.r, hi_y = height - c.r;
+            c.x = c.x > c.r ? c.x : c.r;
+            c.y = c.y > c.r ? c.y : c.r;
+            c.x = c.x < hi_x ? c.x : hi_x;
+            c.y = c.y < hi_y ? c.y : hi_y;
+        }
+    });
+}
+
+namespace {
+// Every pair the grid can hold once: own cell (j > i) and the forward neighbours.
+template <class Fn>
+void for_each_candidate_pair(const UniformGrid& g, Fn&& fn) {
+    const auto start = g.cell_start();
+    const int nx = g.nx(), ny = g.ny();
+    for (int cy = 0; cy < ny; ++cy)
+        for (int cx = 0; cx < nx; ++cx) {
+            const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
+            for (std::size_t i = start[c]; i < start[c + 1]; ++i) {
+                const std::size_t same_hi = start[c + (cx + 1 < nx ? 2 : 1)];
+                for (std::size_t j = i + 1; j < same_hi; ++j) fn(i, j);
+                if (cy + 1 < ny) {
+                    const std::size_t row = static_cast<std::size_t>(cy + 1) * nx;
+                    for (std::size_t j = start[row + std::max(cx - 1, 0)]; j < start[row + std::min(cx + 1, nx - 1) + 1]; ++j)
+                        fn(i, j);
+                }
+            }
+        }
+}
+
+bool overlaps(const RelaxBodies& b, std::size_t i, std::size_t j) {
+    const Body& p = b.body[i];
+    const Body& q = b.body[j];
+    const double dx = q.x - p.x, dy = q.y - p.y, reach = p.r + q.r;
+    return dx * dx + dy * dy < reach * reach;
+}
+
+void add_stats(const RelaxBodies& b, std::size_t i, std::size_t j, OverlapStats& s, double& sum, double& sum_frac) {
+    const Body& p = b.body[i];
+    const Body& q = b.body[j];
+    const double dx = q.x - p.x, dy = q.y - p.y;
+    const double reach = p.r + q.r;
+    const double dist = std::sqrt(dx * dx + dy * dy);
+    if (dist < reach * (1.0 + 1e-3)) ++s.contacts;
+    if (dist >= reach) return;
+    const double depth = reach - dist, frac = depth / std::min(p.r, q.r);
+    ++s.overlapping;
+    sum += depth;
+    sum_frac += frac;
+    s.max_overlap = std::max(s.max_overlap, depth);
+    s.max_overlap_fraction = std::max(s.max_overlap_fraction, frac);
+}
+} // namespace
+
+OverlapStats overlap_stats(const UniformGrid& g, const RelaxBodies& b) {
+    OverlapStats s;
+    double sum = 0.0, sum_frac = 0.0;
+    for_each_candidate_pair(g, [&](std::size_t i, std::size_t j) { add_stats(b, i, j, s, sum, sum_frac); });
+    if (s.overlapping > 0) {
+        s.mean_overlap = sum / static_cast<double>(s.overlapping);
+        s.mean_overlap_fraction = sum_frac / static_cast<double>(s.overlapping);
+    }
+    return s;
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping_pairs(const UniformGrid& g, const RelaxBodies& b) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+    for_each_candidate_pair(g, [&](std::size_t i, std::size_t j) {
+        if (overlaps(b, i, j)) out.emplace_back(std::min(b.id[i], b.id[j]), std::max(b.id[i], b.id[j]));
+    });
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping_pairs_all(const RelaxBodies& b) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+    for (std::size_t i = 0; i < b.size(); ++i)
+        for (std::size_t j = i + 1; j < b.size(); ++j)
+            if (overlaps(b, i, j)) out.emplace_back(std::min(b.id[i], b.id[j]), std::max(b.id[i], b.id[j]));
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+} // namespace vbx

@@ -1,0 +1,63 @@
+#pragma once
+// Relaxation (MISSION §4): move each overlapping pair of circles apart along the line of
+// centres until they touch. For a pair with d = c₂ - c₁, û = d/‖d‖, δ = ‖d‖ - r₁ - r₂ < 0:
+//     c₁ ← c₁ + s₁ δ û,   c₂ ← c₂ - s₂ δ û,
+// with shares s₁ + s₂ = 1 (½ each by default, by inverse mass as an option, 0 for a static
+// circle). The slide writes c₁ = c₁ - 0.5δû; with its own δ < 0 that pulls the circles
+// together, against its "desloca no sentido contrário".
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "collision_def.h"
+#include "grid.h"
+#include "thread_pool.h"
+
+namespace vbx {
+
+/// One circle as the passes see it: centre, radius, share weight w (1 or 1/m; 0 for static
+/// circles). 32 bytes: a neighbour's whole record is one load from one cache line.
+struct Body {
+    double x, y, r, w;
+};
+
+/// Circles in grid order, with their particle ids (for the coincident-centre direction).
+struct RelaxBodies {
+    std::vector<Body> body;
+    std::vector<std::uint32_t> id;
+    std::vector<double> dx, dy; // Jacobi's accumulated corrections
+    std::size_t size() const { return body.size(); }
+};
+
+/// Direction to separate two circles whose centres coincide: a fixed pseudo-random unit vector
+/// for the pair (lo, hi) of ids, pointing from lo to hi. Never NaN, the same on every run.
+void coincident_direction(std::uint32_t lo, std::uint32_t hi, double& ux, double& uy);
+
+/// One relaxation pass over the pairs the grid finds (bodies in the grid's order).
+/// Deterministic for any thread count: Jacobi sums each circle's corrections in a fixed
+/// neighbour order; Gauss–Seidel runs even grid rows, then odd rows, each row in cell order,
+/// and rows of one parity share no circle.
+void relax_pass(RelaxMode mode, const UniformGrid& grid, RelaxBodies& b, ThreadPool& pool);
+
+/// The O(N²) oracle: the same pass over all pairs i < j in index order.
+void relax_pass_all_pairs(RelaxMode mode, RelaxBodies& b);
+
+/// Keep each moving circle inside [0, width] × [0, height]: its centre in [r, size - r], or at
+/// the middle where the circle is wider than the window.
+void clamp_to_window(RelaxBodies& b, double width, double height, ThreadPool& pool);
+
+struct OverlapStats {
+    std::size_t overlapping = 0; // pairs with ‖d‖ < r₁ + r₂
+    std::size_t contacts = 0;    // pairs with ‖d‖ < (r₁ + r₂)(1 + 1e-3): touching or overlapping
+    double max_overlap = 0.0, mean_overlap = 0.0;                 // m, over overlapping pairs
+    double max_overlap_fraction = 0.0, mean_overlap_fraction = 0.0; // overlap / min(r₁, r₂)
+};
+
+/// Overlap statistics over every pair the grid finds (each pair once).
+OverlapStats overlap_stats(const UniformGrid& grid, const RelaxBodies& b);
+
+/// The pairs (lo id, hi id) that overlap, sorted: what the broad phase must find.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping_pairs(const UniformGrid& grid, const RelaxBodies& b);
+std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping_pairs_all(const RelaxBodies& b);
+
+} // namespace vbx
