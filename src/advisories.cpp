@@ -69,8 +69,8 @@ std::vector<std::string> describe(const Scene& s) {
     out.push_back("forces: " + (names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", "))));
     out.push_back(fmt::format("velocity needed by forces: {}", f.needs_velocity() ? "yes" : "no"));
     if (const auto& c = s.collisions) {
-        out.push_back(fmt::format("collisions: {} {} pass(es) per step, {} split, {} broad phase{}{}",
-                                  c->passes, c->mode == RelaxMode::jacobi ? "jacobi" : "gauss-seidel",
+        out.push_back(fmt::format("collisions: {} {} pass(es) per step, {} split, {} broad phase{}{}", c->passes,
+                                  c->mode == RelaxMode::jacobi ? "jacobi" : "gauss-seidel",
                                   c->split == MassSplit::mass ? "mass" : "equal",
                                   c->broad_phase == BroadPhase::grid ? "grid" : "all-pairs",
                                   c->circles ? "" : ", circles off", c->window ? ", window clamp" : ""));

@@ -57,40 +57,40 @@ Vec2 wind_velocity(const Wind& w, double t, Vec2 x) {
     return {};
 }
 
-void accumulate_forces(const ForceSet& forces, double t, const ForceInputs& in, std::span<double> f) {
-    const std::size_t n = in.mass.size();
+void accumulate_particle_forces(const ForceSet& forces, double t, const ForceInputs& in, std::span<double> f,
+                                std::size_t begin, std::size_t end) {
     const bool have_v = !in.v.empty();
-    auto moving = [&](std::size_t i) { return in.fixed[i] == 0; };
-
-    if (forces.gravity) {
-        const Vec2 g = *forces.gravity;
-        for (std::size_t i = 0; i < n; ++i)
-            if (moving(i)) add(f, i, in.mass[i] * g);
-    }
-    for (const Wind& w : forces.winds)
-        for (std::size_t i = 0; i < n; ++i)
-            if (moving(i)) add(f, i, w.c * wind_velocity(w, t, at(in.x, i)));
-    if (forces.viscosity && have_v) {
-        const double c = *forces.viscosity;
-        for (std::size_t i = 0; i < n; ++i)
-            if (moving(i)) add(f, i, -c * at(in.v, i));
-    }
-    if (forces.drag && have_v) {
-        const Drag d = *forces.drag;
-        for (std::size_t i = 0; i < n; ++i)
-            if (moving(i)) add(f, i, drag_force(at(in.v, i), d.k, d.n));
+    // Per particle, the same order as ever: gravity, winds, viscosity, drag, anchors.
+    for (std::size_t i = begin; i < end; ++i) {
+        if (in.fixed[i] != 0) continue;
+        Vec2 sum{f[2 * i], f[2 * i + 1]};
+        if (forces.gravity) sum = sum + in.mass[i] * *forces.gravity;
+        for (const Wind& w : forces.winds) sum = sum + w.c * wind_velocity(w, t, at(in.x, i));
+        if (have_v && forces.viscosity) sum = sum + (-*forces.viscosity) * at(in.v, i);
+        if (have_v && forces.drag) sum = sum + drag_force(at(in.v, i), forces.drag->k, forces.drag->n);
+        f[2 * i] = sum.x;
+        f[2 * i + 1] = sum.y;
     }
     for (const AnchorSpring& s : forces.anchors) {
+        if (s.particle < begin || s.particle >= end || in.fixed[s.particle] != 0) continue;
         const Vec2 v = have_v ? at(in.v, s.particle) : Vec2{};
-        if (moving(s.particle))
-            add(f, s.particle, spring_force(at(in.x, s.particle) - s.anchor, v, s.ks, s.rest, s.kd));
+        add(f, s.particle, spring_force(at(in.x, s.particle) - s.anchor, v, s.ks, s.rest, s.kd));
     }
+}
+
+void accumulate_spring_forces(const ForceSet& forces, const ForceInputs& in, std::span<double> f) {
+    const bool have_v = !in.v.empty();
     for (const Spring& s : forces.springs) {
         const Vec2 l_dot = have_v ? at(in.v, s.a) - at(in.v, s.b) : Vec2{};
         const Vec2 fa = spring_force(at(in.x, s.a) - at(in.x, s.b), l_dot, s.ks, s.rest, s.kd);
-        if (moving(s.a)) add(f, s.a, fa);
-        if (moving(s.b)) add(f, s.b, -fa);
+        if (in.fixed[s.a] == 0) add(f, s.a, fa);
+        if (in.fixed[s.b] == 0) add(f, s.b, -fa);
     }
+}
+
+void accumulate_forces(const ForceSet& forces, double t, const ForceInputs& in, std::span<double> f) {
+    accumulate_particle_forces(forces, t, in, f, 0, in.mass.size());
+    accumulate_spring_forces(forces, in, f);
 }
 
 double potential_energy(const ForceSet& forces, const ForceInputs& in) {

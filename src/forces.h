@@ -73,6 +73,12 @@ struct ForceInputs {
 
 /// f += Σ declared forces at time t. f has 2N entries.
 void accumulate_forces(const ForceSet& forces, double t, const ForceInputs& in, std::span<double> f);
+/// The forces that act on one particle alone (gravity, wind, viscosity, drag, anchor springs),
+/// for particles [begin, end): independent ranges can run in parallel.
+void accumulate_particle_forces(const ForceSet& forces, double t, const ForceInputs& in, std::span<double> f,
+                                std::size_t begin, std::size_t end);
+/// Springs between particles, in declaration order (each touches two particles).
+void accumulate_spring_forces(const ForceSet& forces, const ForceInputs& in, std::span<double> f);
 
 /// Potential energy of the conservative forces (gravity, springs), J. Wind and drag have none.
 double potential_energy(const ForceSet& forces, const ForceInputs& in);

@@ -5,42 +5,68 @@
 
 namespace vbx {
 
-void UniformGrid::build(std::span<const double> xy, double width, double height, double min_cell, ThreadPool* pool) {
+void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool* pool) {
     const std::size_t n = xy.size() / 2;
+    const std::size_t tasks = pool ? std::min<std::size_t>(pool->threads(), std::max<std::size_t>(1, n / 8192)) : 1;
+    auto run = [&](auto&& fn) {
+        if (tasks > 1)
+            pool->run(tasks, [&](std::size_t t) { fn(t, t * n / tasks, (t + 1) * n / tasks); });
+        else
+            fn(std::size_t{0}, std::size_t{0}, n);
+    };
+
+    // Bounding box of the centres (min and max are exact, so any split gives the same box).
+    std::vector<double> box(4 * tasks);
+    run([&](std::size_t t, std::size_t begin, std::size_t end) {
+        double lx = 1e300, ly = 1e300, hx = -1e300, hy = -1e300;
+        for (std::size_t i = begin; i < end; ++i) {
+            const double x = xy[2 * i], y = xy[2 * i + 1];
+            lx = x < lx ? x : lx;
+            hx = x > hx ? x : hx;
+            ly = y < ly ? y : ly;
+            hy = y > hy ? y : hy;
+        }
+        box[4 * t] = lx, box[4 * t + 1] = ly, box[4 * t + 2] = hx, box[4 * t + 3] = hy;
+    });
+    double lx = 0.0, ly = 0.0, hx = 0.0, hy = 0.0;
+    for (std::size_t t = 0; t < tasks; ++t) {
+        lx = t == 0 ? box[0] : std::min(lx, box[4 * t]);
+        ly = t == 0 ? box[1] : std::min(ly, box[4 * t + 1]);
+        hx = t == 0 ? box[2] : std::max(hx, box[4 * t + 2]);
+        hy = t == 0 ? box[3] : std::max(hy, box[4 * t + 3]);
+    }
+    if (!(hx >= lx && hy >= ly)) lx = ly = hx = hy = 0.0; // empty, or NaN: one cell
+    const double w = std::min(hx - lx, 1e12), h = std::min(hy - ly, 1e12);
     const double max_cells = std::max<double>(4096.0, 4.0 * static_cast<double>(n));
-    cell_ = std::max({min_cell, std::sqrt(width * height / max_cells), 1e-9});
-    nx_ = std::max(1, static_cast<int>(std::ceil(width / cell_)));
-    ny_ = std::max(1, static_cast<int>(std::ceil(height / cell_)));
+    cell_ = std::max({min_cell, std::sqrt((w + min_cell) * (h + min_cell) / max_cells), 1e-9});
+    x0_ = lx;
+    y0_ = ly;
+    nx_ = std::max(1, static_cast<int>(w / cell_) + 1);
+    ny_ = std::max(1, static_cast<int>(h / cell_) + 1);
     const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
     const double inv = 1.0 / cell_;
 
-    // Counting sort by cell, stable in particle id: count, prefix-sum, place.
+    // Counting sort by cell, stable in particle id: bin (parallel), count, prefix-sum, place.
     cell_of_.resize(n);
     start_.assign(cells + 1, 0);
     const double max_x = static_cast<double>(nx_ - 1), max_y = static_cast<double>(ny_ - 1);
-    auto bin = [&](std::size_t begin, std::size_t end) {
+    run([&](std::size_t, std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
-            // Clamp before converting: a far-away centre must not index outside the grid. Written
-            // as comparisons (minsd/maxsd), which also send NaN to cell 0.
-            double fx = xy[2 * i] * inv, fy = xy[2 * i + 1] * inv;
+            // Clamped as comparisons (minsd/maxsd): rounding at the box's edge, or a NaN, must
+            // not index outside the grid.
+            double fx = (xy[2 * i] - lx) * inv, fy = (xy[2 * i + 1] - ly) * inv;
             fx = fx > 0.0 ? fx : 0.0;
             fy = fy > 0.0 ? fy : 0.0;
             fx = fx < max_x ? fx : max_x;
             fy = fy < max_y ? fy : max_y;
             cell_of_[i] = static_cast<std::uint32_t>(static_cast<int>(fy) * nx_ + static_cast<int>(fx));
         }
-    };
-    const std::size_t tasks = pool ? std::min<std::size_t>(pool->threads(), std::max<std::size_t>(1, n / 8192)) : 1;
-    if (tasks > 1)
-        pool->run(tasks, [&](std::size_t t) { bin(t * n / tasks, (t + 1) * n / tasks); });
-    else
-        bin(0, n);
+    });
     for (std::size_t i = 0; i < n; ++i) ++start_[cell_of_[i] + 1];
     for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
     order_.resize(n);
-    std::vector<std::uint32_t>& fill = cell_of_; // reuse: after placing, cell_of_ is not needed
-    std::vector<std::uint32_t> cursor(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order_[cursor[fill[i]]++] = static_cast<std::uint32_t>(i);
+    cursor_.assign(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order_[cursor_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 } // namespace vbx

@@ -11,23 +11,24 @@ namespace vbx {
 
 class UniformGrid {
 public:
-    /// Bin 2D centres (x0 y0 x1 y1 …) over the window [0, width] × [0, height] with cells of at
-    /// least `min_cell`; centres outside the window go to the border cells (still adjacent-safe:
-    /// clamping a cell coordinate never separates neighbours). Grows the cell when the window
-    /// would need more than max(4N, 4096) cells.
-    void build(std::span<const double> xy, double width, double height, double min_cell, ThreadPool* pool = nullptr);
+    /// Bin 2D centres (x0 y0 x1 y1 …) into cells of at least `min_cell` over the centres'
+    /// bounding box (a pile fills a fraction of its window: fewer cells to clear and walk).
+    /// Grows the cell when the box would need more than max(4N, 4096) cells.
+    void build(std::span<const double> xy, double min_cell, ThreadPool* pool = nullptr);
 
     int nx() const { return nx_; }
     int ny() const { return ny_; }
     double cell() const { return cell_; }
+    double origin_x() const { return x0_; }
+    double origin_y() const { return y0_; }
     /// Particle ids of cell c are order()[cell_start()[c] … cell_start()[c + 1]), ascending.
     std::span<const std::uint32_t> order() const { return order_; }
     std::span<const std::uint32_t> cell_start() const { return start_; }
 
 private:
     int nx_ = 0, ny_ = 0;
-    double cell_ = 0.0;
-    std::vector<std::uint32_t> order_, start_, cell_of_;
+    double cell_ = 0.0, x0_ = 0.0, y0_ = 0.0;
+    std::vector<std::uint32_t> order_, start_, cell_of_, cursor_;
 };
 
 } // namespace vbx

@@ -61,8 +61,11 @@ inline bool masked_factor(const Body& p, const Body& q, double& dx, double& dy, 
         return false;
     const double reach = p.r + q.r, wsum = p.w + q.w;
     const double hit = static_cast<double>((d2 < reach * reach) & (wsum > 0.0));
-    const double dist = std::sqrt(d2);
-    f = hit * (dist - reach) / (dist * (wsum > 0.0 ? wsum : 1.0));
+    // f = (‖d‖ - reach) / (‖d‖ wsum) = (1 - reach/‖d‖) / wsum, with reach/‖d‖ = √d² · (reach/d²):
+    // the square root and the division then run side by side rather than one after the other
+    // (Gauss–Seidel is a chain of dependent pairs, so latency is its speed).
+    const double reach_over_dist = std::sqrt(d2) * (reach / d2);
+    f = hit * (1.0 - reach_over_dist) / (wsum > 0.0 ? wsum : 1.0);
     return true;
 }
 
@@ -130,43 +133,41 @@ void jacobi_rows(const UniformGrid& g, RelaxBodies& b, int row0, int row1) {
 
 // Gauss–Seidel over one row: each pair once, the cell's own pairs then the forward
 // neighbours (x+1, y), (x-1, y+1), (x, y+1), (x+1, y+1). Touches rows y and y+1 only.
-// Circle i's corrections against its forward neighbours are summed from its position at the
-// start of its turn and applied at the end; each neighbour moves at once. Keeping i fixed
-// during its turn breaks the chain of dependent square roots and divisions through i.
+// Both circles of a pair move at once, so the next pair sees where they went: in a dense
+// pile that settles far better than summing a circle's corrections first (measured on
+// pile_5k: 89 J of residual kinetic energy at 10 s against 5100 J).
 void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy) {
     const auto start = g.cell_start();
     const int nx = g.nx(), ny = g.ny();
-    auto visit = [&](std::size_t i, const Body& p, std::size_t j, double& sx, double& sy) {
+    auto visit = [&](std::size_t i, std::size_t j) {
+        Body& p = b.body[i];
         Body& q = b.body[j];
+        const double ex = q.x - p.x, ey = q.y - p.y, reach = p.r + q.r;
+        // A miss leaves the chain of dependent pairs (the mask below would keep it in it);
+        // measured 40 against 65 ns per circle per pass on a settled pile.
+        if (!(ex * ex + ey * ey < reach * reach)) return;
         double dx, dy, f;
-        if (!masked_factor(p, q, dx, dy, f)) { // coincident: the exact, rare path
-            b.body[i].x += sx;
-            b.body[i].y += sy;
-            sx = sy = 0.0;
+        if (!masked_factor(p, q, dx, dy, f)) { // coincident centres: the exact, rare path
             push_pair(b, i, j);
             return;
         }
-        sx += p.w * f * dx;
-        sy += p.w * f * dy;
+        p.x += p.w * f * dx;
+        p.y += p.w * f * dy;
         q.x -= q.w * f * dx;
         q.y -= q.w * f * dy;
     };
     for (int cx = 0; cx < nx; ++cx) {
         const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
         for (std::size_t i = start[c]; i < start[c + 1]; ++i) {
-            const Body p = b.body[i];
-            double sx = 0.0, sy = 0.0;
             // The rest of this cell and the next one in the row are contiguous.
             const std::size_t same_hi = start[c + (cx + 1 < nx ? 2 : 1)];
-            for (std::size_t j = i + 1; j < same_hi; ++j) visit(i, p, j, sx, sy);
+            for (std::size_t j = i + 1; j < same_hi; ++j) visit(i, j);
             if (cy + 1 < ny) {
                 const std::size_t row = static_cast<std::size_t>(cy + 1) * nx;
                 const std::size_t lo = start[row + std::max(cx - 1, 0)];
                 const std::size_t hi = start[row + std::min(cx + 1, nx - 1) + 1];
-                for (std::size_t j = lo; j < hi; ++j) visit(i, p, j, sx, sy);
+                for (std::size_t j = lo; j < hi; ++j) visit(i, j);
             }
-            b.body[i].x += sx;
-            b.body[i].y += sy;
         }
     }
 }
@@ -186,7 +187,8 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
         b.dx.resize(b.size());
         b.dy.resize(b.size());
         pool.run(blocks.size() / 2, [&](std::size_t t) { jacobi_rows(g, b, blocks[2 * t], blocks[2 * t + 1]); });
-        const std::size_t n = b.size(), tasks = std::min<std::size_t>(pool.threads(), std::max<std::size_t>(1, n / 8192));
+        const std::size_t n = b.size(),
+                          tasks = std::min<std::size_t>(pool.threads(), std::max<std::size_t>(1, n / 8192));
         pool.run(tasks, [&](std::size_t t) {
             for (std::size_t k = t * n / tasks; k < (t + 1) * n / tasks; ++k) {
                 b.body[k].x += b.dx[k];
@@ -263,7 +265,8 @@ void for_each_candidate_pair(const UniformGrid& g, Fn&& fn) {
                 for (std::size_t j = i + 1; j < same_hi; ++j) fn(i, j);
                 if (cy + 1 < ny) {
                     const std::size_t row = static_cast<std::size_t>(cy + 1) * nx;
-                    for (std::size_t j = start[row + std::max(cx - 1, 0)]; j < start[row + std::min(cx + 1, nx - 1) + 1]; ++j)
+                    for (std::size_t j = start[row + std::max(cx - 1, 0)];
+                         j < start[row + std::min(cx + 1, nx - 1) + 1]; ++j)
                         fn(i, j);
                 }
             }

@@ -49,7 +49,7 @@ void clamp_to_window(RelaxBodies& b, double width, double height, ThreadPool& po
 struct OverlapStats {
     std::size_t overlapping = 0; // pairs with ‖d‖ < r₁ + r₂
     std::size_t contacts = 0;    // pairs with ‖d‖ < (r₁ + r₂)(1 + 1e-3): touching or overlapping
-    double max_overlap = 0.0, mean_overlap = 0.0;                 // m, over overlapping pairs
+    double max_overlap = 0.0, mean_overlap = 0.0;                   // m, over overlapping pairs
     double max_overlap_fraction = 0.0, mean_overlap_fraction = 0.0; // overlap / min(r₁, r₂)
 };
 

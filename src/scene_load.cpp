@@ -289,13 +289,14 @@ void read_collisions(Fields& top, Scene& s) {
                                                                                        : RelaxMode::gauss_seidel;
     c.split = f->choice("split", "equal", {"equal", "mass"}) == "mass" ? MassSplit::mass : MassSplit::equal;
     c.broad_phase = f->choice("broad_phase", "grid", {"grid", "all-pairs"}) == "all-pairs" ? BroadPhase::all_pairs
-                                                                                          : BroadPhase::grid;
+                                                                                           : BroadPhase::grid;
     c.circles = f->boolean("circles", true);
     c.window = f->boolean("window", true);
     constexpr std::size_t kAllPairsLimit = 50'000;
     if (c.broad_phase == BroadPhase::all_pairs && s.particles.size() > kAllPairsLimit)
-        f->fail("broad_phase", fmt::format("all-pairs is O(N^2), the test oracle: at most {} circles (the scene has {})",
-                                           kAllPairsLimit, s.particles.size()));
+        f->fail("broad_phase",
+                fmt::format("all-pairs is O(N^2), the test oracle: at most {} circles (the scene has {})",
+                            kAllPairsLimit, s.particles.size()));
     if (s.integrator.method == Method::staggered)
         f->fail_table("'staggered' keeps two interleaved half-step states that relaxation cannot move "
                       "consistently; use a Verlet-family method (positions carry the velocity)");

@@ -9,6 +9,14 @@
 
 namespace vbx {
 
+// Split [0, n) into contiguous chunks for the pool; each index is handled by exactly one task,
+// so results do not depend on the count.
+template <class Fn>
+void World::parallel_chunks(std::size_t n, Fn&& fn) {
+    const std::size_t tasks = std::min<std::size_t>(pool_->threads(), std::max<std::size_t>(1, n / 8192));
+    pool_->run(tasks, [&](std::size_t t) { fn(t * n / tasks, (t + 1) * n / tasks); });
+}
+
 World::World(const Scene& scene, unsigned threads)
     : settings_(scene.integrator), h_(scene.h), forces_(scene.forces), state_(2 * scene.particles.size()),
       collisions_(scene.collisions), width_(scene.width), height_(scene.height),
@@ -43,13 +51,28 @@ World::World(const Scene& scene, unsigned threads)
 World::~World() = default;
 
 void World::acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) {
-    std::fill(a.begin(), a.end(), 0.0);
-    if (forces_.empty()) return;
-    accumulate_forces(forces_, t, {x, v, mass_, fixed_}, a);
-    for (std::size_t i = 0; i < mass_.size(); ++i) {
-        a[2 * i] *= inv_mass_[i];
-        a[2 * i + 1] *= inv_mass_[i];
-    }
+    const ForceInputs in{x, v, mass_, fixed_};
+    const bool springs = !forces_.springs.empty();
+    // Per-particle forces in parallel ranges; springs (two particles each) after, in order.
+    auto per_particle = [&](std::size_t begin, std::size_t end) {
+        std::fill(a.begin() + 2 * begin, a.begin() + 2 * end, 0.0);
+        if (forces_.empty()) return;
+        accumulate_particle_forces(forces_, t, in, a, begin, end);
+        if (springs) return; // a = f/m once the springs are in
+        for (std::size_t i = begin; i < end; ++i) {
+            a[2 * i] *= inv_mass_[i];
+            a[2 * i + 1] *= inv_mass_[i];
+        }
+    };
+    parallel_chunks(size(), per_particle);
+    if (!springs) return;
+    accumulate_spring_forces(forces_, in, a);
+    parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            a[2 * i] *= inv_mass_[i];
+            a[2 * i + 1] *= inv_mass_[i];
+        }
+    });
 }
 
 void World::step() {
@@ -59,7 +82,8 @@ void World::step() {
 }
 
 void World::integrate() {
-    vbx::step(settings_, h_, *this, state_);
+    auto loop = [this](std::size_t n, auto&& fn) { parallel_chunks(n, fn); };
+    vbx::step(settings_, h_, *this, state_, loop);
     velocity_synced_ = velocity_is_state(settings_.method);
 }
 
@@ -68,7 +92,7 @@ void World::integrate() {
 void World::resolve_collisions() {
     const CollisionDef& c = *collisions_;
     const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
-    if (grid) grid_.build(state_.x, width_, height_, max_diameter_, pool_.get());
+    if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
     gather(grid ? grid_.order().data() : nullptr);
     for (int pass = 0; pass < c.passes; ++pass) {
         if (c.circles) {
@@ -80,14 +104,6 @@ void World::resolve_collisions() {
         if (c.window) clamp_to_window(bodies_, width_, height_, *pool_);
     }
     scatter();
-}
-
-// Split [0, n) into contiguous chunks for the pool; each index is handled by exactly one task,
-// so results do not depend on the count.
-template <class Fn>
-void World::parallel_chunks(std::size_t n, Fn&& fn) {
-    const std::size_t tasks = std::min<std::size_t>(pool_->threads(), std::max<std::size_t>(1, n / 8192));
-    pool_->run(tasks, [&](std::size_t t) { fn(t * n / tasks, (t + 1) * n / tasks); });
 }
 
 void World::gather(const std::uint32_t* order) {
@@ -122,36 +138,53 @@ void World::scatter() {
 
 OverlapStats World::overlap_stats() {
     if (!collisions_ || !collisions_->circles) return {};
-    grid_.build(state_.x, width_, height_, max_diameter_, pool_.get());
+    grid_.build(state_.x, max_diameter_, pool_.get());
     gather(grid_.order().data());
     return vbx::overlap_stats(grid_, bodies_);
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> World::overlapping_pairs(bool all_pairs) {
-    grid_.build(state_.x, width_, height_, max_diameter_);
+    grid_.build(state_.x, max_diameter_, pool_.get());
     gather(all_pairs ? nullptr : grid_.order().data());
     return all_pairs ? vbx::overlapping_pairs_all(bodies_) : vbx::overlapping_pairs(grid_, bodies_);
 }
 
-void World::check_finite() const {
-    // One sum catches any NaN or infinity; only then look for the particle that holds it.
-    double sum = 0.0;
-    for (double q : state_.x) sum += q;
-    if (std::isfinite(sum)) return;
+void World::check_finite() {
+    // A coordinate that is NaN, infinite, or far past any valid scene (scene coordinates are
+    // limited to 1e9 m) stops the run. Checked per chunk in parallel, named only when found.
+    auto runaway = [](double q) { return !(std::abs(q) < 1e150); };
+    std::vector<std::uint8_t> bad(pool_->threads(), 0);
+    const std::size_t dof = state_.x.size(), tasks = bad.size();
+    pool_->run(tasks, [&](std::size_t t) {
+        bool any = false;
+        for (std::size_t i = t * dof / tasks; i < (t + 1) * dof / tasks; ++i) any |= runaway(state_.x[i]);
+        bad[t] = any;
+    });
+    if (std::find(bad.begin(), bad.end(), 1) == bad.end()) return;
     for (std::size_t i = 0; i < size(); ++i) {
         const double px = state_.x[2 * i], py = state_.x[2 * i + 1];
-        if (!std::isfinite(px) || !std::isfinite(py))
-            throw RunError(fmt::format("step {} (t = {:g} s): particle {} has a non-finite position ({}, {}); "
-                                       "the step is likely unstable for this scene (see `verletbox check`)",
+        if (runaway(px) || runaway(py))
+            throw RunError(fmt::format("step {} (t = {:g} s): particle {} has a non-finite or runaway position "
+                                       "({}, {}); the step is likely unstable for this scene (see `verletbox check`)",
                                        state_.step, state_.t, i, px, py));
     }
-    throw RunError(fmt::format("step {}: positions overflow (sum of coordinates is {})", state_.step, sum));
 }
 
 std::span<const double> World::velocities() {
-    if (!velocity_synced_) {
+    if (velocity_synced_) return state_.v;
+    velocity_synced_ = true;
+    if (!collisions_ || state_.step == 0) {
         sync_velocity(settings_, h_, *this, state_);
-        velocity_synced_ = true;
+        return state_.v;
+    }
+    // With collisions the second-order term (h/2)a would add the applied forces back without
+    // the contact forces that relaxation stands for (a circle resting on the floor would report
+    // g h/2 downwards). Report the velocity the next step will use instead, first order:
+    // (x_i - x_{i-1})/h for the Verlet family, v_{i-½} for leapfrog.
+    if (settings_.method == Method::leapfrog) {
+        state_.v = state_.v_prev;
+    } else {
+        for (std::size_t i = 0; i < state_.dof(); ++i) state_.v[i] = (state_.x[i] - state_.x_prev[i]) / h_;
     }
     return state_.v;
 }

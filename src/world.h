@@ -56,7 +56,7 @@ private:
     void resolve_collisions();
     void gather(const std::uint32_t* order); // state → bodies_ in `order` (null: id order)
     void scatter();                          // bodies_ → state, carrying the velocity change
-    void check_finite() const;
+    void check_finite();
     template <class Fn>
     void parallel_chunks(std::size_t n, Fn&& fn);
 
