@@ -39,15 +39,43 @@ inline bool correction(const RelaxBodies& b, std::size_t i, std::size_t j, doubl
     return true;
 }
 
+// A wall stops a push: if moving `c` by (mx, my) took it further out of [r, size - r] than it
+// already was, keep it at the wall (or where it was) and give the refused part to `partner`,
+// which was pushed the opposite way.
+inline void stop_at_walls(const RelaxBodies& b, Body& c, Body& partner, double mx, double my) {
+    auto limit = [](double before, double after, double lo, double hi, double& refused) {
+        if (lo > hi) return after; // wider than the window: the clamp holds it at the middle
+        const double floor_ = before < lo ? before : lo, ceil_ = before > hi ? before : hi;
+        const double kept = after < floor_ ? floor_ : after > ceil_ ? ceil_ : after;
+        refused = kept - after;
+        return kept;
+    };
+    double rx = 0.0, ry = 0.0;
+    c.x = limit(c.x - mx, c.x, c.r, b.width - c.r, rx);
+    c.y = limit(c.y - my, c.y, c.r, b.height - c.r, ry);
+    if (partner.w > 0.0) {
+        partner.x += rx;
+        partner.y += ry;
+    }
+}
+
+// Move the pair by its correction factor f along (dx, dy) (see `correction`), walls included.
+inline void apply_pair(RelaxBodies& b, Body& p, Body& q, double dx, double dy, double f) {
+    const double px = p.w * f * dx, py = p.w * f * dy, qx = -q.w * f * dx, qy = -q.w * f * dy;
+    p.x += px;
+    p.y += py;
+    q.x += qx;
+    q.y += qy;
+    if (b.walls) {
+        stop_at_walls(b, p, q, px, py);
+        stop_at_walls(b, q, p, qx, qy);
+    }
+}
+
 inline void push_pair(RelaxBodies& b, std::size_t i, std::size_t j) {
     double dx, dy, f;
     if (!correction(b, i, j, dx, dy, f)) return;
-    Body& p = b.body[i];
-    Body& q = b.body[j];
-    p.x += p.w * f * dx;
-    p.y += p.w * f * dy;
-    q.x -= q.w * f * dx;
-    q.y -= q.w * f * dy;
+    apply_pair(b, b.body[i], b.body[j], dx, dy, f);
 }
 
 // The masked form of `correction` for the hot loops: the same f where the pair overlaps and can
@@ -151,10 +179,7 @@ void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy) {
             push_pair(b, i, j);
             return;
         }
-        p.x += p.w * f * dx;
-        p.y += p.w * f * dy;
-        q.x -= q.w * f * dx;
-        q.y -= q.w * f * dy;
+        apply_pair(b, p, q, dx, dy, f);
     };
     for (int cx = 0; cx < nx; ++cx) {
         const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;

@@ -26,6 +26,9 @@ struct RelaxBodies {
     std::vector<Body> body;
     std::vector<std::uint32_t> id;
     std::vector<double> dx, dy; // Jacobi's accumulated corrections
+    // The window walls as Gauss–Seidel's pairs see them (see relax_pass); none when not set.
+    bool walls = false;
+    double width = 0.0, height = 0.0;
     std::size_t size() const { return body.size(); }
 };
 
@@ -37,6 +40,11 @@ void coincident_direction(std::uint32_t lo, std::uint32_t hi, double& ux, double
 /// Deterministic for any thread count: Jacobi sums each circle's corrections in a fixed
 /// neighbour order; Gauss–Seidel runs even grid rows, then odd rows, each row in cell order,
 /// and rows of one parity share no circle.
+/// With `walls` set, a Gauss–Seidel push that would take a circle further out of the window is
+/// stopped at the wall and the rest goes to its partner: a wall does not move, so a circle
+/// against it takes none of the correction that points into it (without this, a heavy circle
+/// on a light one on the floor sinks into it: the light one takes 1000/1001 of each push and
+/// the clamp moves it back). Jacobi, the slides' method, clamps only after the pass.
 void relax_pass(RelaxMode mode, const UniformGrid& grid, RelaxBodies& b, ThreadPool& pool);
 
 /// The O(N²) oracle: the same pass over all pairs i < j in index order.

@@ -46,6 +46,9 @@ World::World(const Scene& scene, unsigned threads)
     for (std::size_t i = 0; i < n; ++i) share_weight_[i] = fixed_[i] ? 0.0 : (by_mass ? inv_mass_[i] : 1.0);
     bodies_.body.resize(n);
     bodies_.id.resize(n);
+    bodies_.walls = collisions_ && collisions_->window;
+    bodies_.width = width_;
+    bodies_.height = height_;
 }
 
 World::~World() = default;

@@ -8,6 +8,8 @@ set(VERLETBOX_TESTS
   test_scene_load
   test_world
   test_cli
+  test_relax
+  test_collisions
 )
 
 foreach(name IN LISTS VERLETBOX_TESTS)

@@ -1,0 +1,269 @@
+// Collisions in the World, on the shipped scenes: what relaxation with total damping must do
+// (rest, stop, stay inside), the hard cases of MISSION §10, and determinism across threads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "advisories.h"
+#include "errors.h"
+#include "scene_load.h"
+#include "simulation.h"
+#include "test_support.h"
+#include "world.h"
+
+namespace vbx {
+namespace {
+
+Scene shipped(const char* name) { return load_scene_file(test::scene_path(name)); }
+
+void run_to_end(World& w, const Scene& s) {
+    for (std::int64_t k = 0; k < s.steps(); ++k) w.step();
+}
+
+bool all_finite(World& w) {
+    for (double q : w.positions())
+        if (!std::isfinite(q)) return false;
+    for (double q : w.velocities())
+        if (!std::isfinite(q)) return false;
+    return true;
+}
+
+// drop.toml: the circle lands and rests with its centre at y = r. The clamp is the last stage
+// of a step, so at the end of every step after landing y is exactly r.
+TEST(Collisions, DropRestsAtRadius) {
+    const Scene s = shipped("drop.toml");
+    World w(s);
+    run_to_end(w, s);
+    EXPECT_EQ(w.positions()[1], 0.5);
+    EXPECT_EQ(w.velocities()[1], 0.0); // total damping: x_i = x_{i-1}
+    EXPECT_EQ(w.positions()[0], 2.0);
+}
+
+// head_on.toml: equal circles meeting at 2 m/s each stop (total damping), touching.
+TEST(Collisions, HeadOnEqualCirclesStop) {
+    const Scene s = shipped("head_on.toml");
+    World w(s);
+    run_to_end(w, s);
+    const auto x = w.positions();
+    EXPECT_NEAR(x[2] - x[0], 1.0, 1e-12);         // centres r₁ + r₂ apart
+    EXPECT_NEAR(0.5 * (x[0] + x[2]), 5.0, 1e-12); // symmetric: met in the middle
+    EXPECT_LT(w.kinetic_energy(), 1e-20);
+    EXPECT_EQ(x[1], 2.0);
+}
+
+// wall.toml: thrown against the right wall, it stops there and ends in the bottom-right corner.
+TEST(Collisions, WallStopsCircleInsideWindow) {
+    const Scene s = shipped("wall.toml");
+    World w(s);
+    for (std::int64_t k = 0; k < s.steps(); ++k) {
+        w.step();
+        const double x = w.positions()[0], y = w.positions()[1];
+        ASSERT_TRUE(x >= 0.25 && x <= 5.75 && y >= 0.25 && y <= 3.75) << "step " << k; // never outside
+    }
+    EXPECT_EQ(w.positions()[0], 5.75);
+    EXPECT_EQ(w.positions()[1], 0.25);
+}
+
+// A settled pile: the circles stop and the overlaps left are small. 400 circles (r = 0.5 m)
+// dropped from a lattice, Gauss–Seidel at 8 substeps × 1 pass. Measured: 0.23 J per circle
+// at 3 s, 0.014 at 6 s (still sliding), 1e-5 at 20 s.
+TEST(Collisions, SmallPileSettles) {
+    const Scene s = load_scene_string(R"(
+[world]
+width = 20.0
+height = 50.0
+[time]
+fps = 60
+duration = 20.0
+[[particles]]
+kind = "grid"
+origin = [0.7, 0.7]
+spacing = [1.2, 1.2]
+count = [16, 25]
+jitter = 0.05
+radius = 0.5
+[forces.gravity]
+g = [0.0, -10.0]
+[collisions]
+)",
+                                      "pile400.toml");
+    World w(s, 2);
+    run_to_end(w, s);
+    const OverlapStats o = w.overlap_stats();
+    // Overlap under the weight of ~20 layers at 8 substeps: mean below 1% of r, max below 10%.
+    EXPECT_LT(o.mean_overlap_fraction, 0.01);
+    EXPECT_LT(o.max_overlap_fraction, 0.10);
+    EXPECT_GT(o.contacts, 600u); // a packed pile, not a heap of loose circles
+    // Residual kinetic energy per circle below a millijoule (rms speed < 4.5 cm/s): at rest.
+    EXPECT_LT(w.kinetic_energy() / 400.0, 1e-3);
+    // All inside the window.
+    const auto x = w.positions();
+    for (std::size_t i = 0; i < w.size(); ++i) ASSERT_TRUE(x[2 * i] >= 0.5 && x[2 * i] <= 19.5 && x[2 * i + 1] >= 0.5);
+}
+
+// hard_same_point.toml: 500 circles on one point separate, stay finite, and spread out.
+TEST(HardCases, SpawnedOnOnePointSeparate) {
+    const Scene s = shipped("hard_same_point.toml");
+    World w(s, 2);
+    w.step();
+    ASSERT_TRUE(all_finite(w));
+    run_to_end(w, s);
+    ASSERT_TRUE(all_finite(w));
+    const OverlapStats o = w.overlap_stats();
+    EXPECT_LT(o.max_overlap_fraction, 0.2); // separated: no pair is left deeply overlapping
+    EXPECT_LT(o.mean_overlap_fraction, 0.02);
+}
+
+// hard_coincident.toml: two coincident circles end exactly touching after the first step.
+TEST(HardCases, CoincidentCentres) {
+    const Scene s = shipped("hard_coincident.toml");
+    World w(s);
+    w.step();
+    const auto x = w.positions();
+    EXPECT_NEAR(std::hypot(x[2] - x[0], x[3] - x[1]), 0.5, 1e-15);
+    EXPECT_TRUE(all_finite(w));
+}
+
+// Tunnelling: relaxation sees overlaps only at the end of a step, and pushes a circle out on
+// the side its centre is on. Against a static peg of radius R head-on, a circle of radius r
+// moving v h per step is therefore guaranteed to be stopped while v h < r + R (its centre
+// cannot reach the peg's centre in one step), and can pass right through once
+// v h > 2(r + R) (it can jump from one side to the other without ever overlapping).
+double bullet_final_x(double speed, double start_x) {
+    Scene s = shipped("hard_tunnel.toml");
+    s.particles[0].velocity = {speed, 0.0};
+    s.particles[0].position = {start_x, 1.5};
+    World w(s);
+    run_to_end(w, s);
+    return w.positions()[0];
+}
+
+TEST(HardCases, TunnellingGuarantee) {
+    const double h = 1.0 / 480.0, reach = 0.1; // r + R
+    // v h = 0.0625 < r + R: stopped, whatever the phase of the approach.
+    for (double phase = 0.0; phase < 1.0; phase += 0.125) {
+        EXPECT_LT(bullet_final_x(30.0, 0.5 + phase * 30.0 * h), 3.0) << "phase " << phase;
+    }
+    // v h = 0.25 > 2(r + R) = 0.2: some phases pass through the wall.
+    int through = 0;
+    for (double phase = 0.0; phase < 1.0; phase += 0.125)
+        through += bullet_final_x(120.0, 0.5 + phase * 120.0 * h) > 3.0;
+    EXPECT_GT(through, 0);
+    EXPECT_GT(120.0 * h, 2.0 * reach);
+    // And `check` warns about that speed.
+    Scene fast = shipped("hard_tunnel.toml");
+    fast.particles[0].velocity = {120.0, 0.0};
+    bool warned = false;
+    for (const Advisory& a : advisories(fast)) warned |= a.warning && a.text.find("tunnel") != std::string::npos;
+    EXPECT_TRUE(warned);
+}
+
+// hard_mass_ratio.toml: with the mass split the 1000 kg circle rests on the 1 kg one.
+TEST(HardCases, MassRatioOneToThousand) {
+    const Scene s = shipped("hard_mass_ratio.toml");
+    World w(s);
+    run_to_end(w, s);
+    const auto x = w.positions();
+    EXPECT_EQ(x[1], 0.5); // the light circle on the floor
+    // The heavy one on top, touching: the floor refuses the light one's share of each push and
+    // hands it to the heavy one, so the pair is resolved in one pass (rounding only).
+    EXPECT_NEAR(x[3], 1.5, 1e-12);
+    EXPECT_LT(w.kinetic_energy(), 1e-20);
+    EXPECT_NEAR(x[2], 2.0, 1e-9); // straight above: nothing pushed it sideways
+    EXPECT_TRUE(all_finite(w));
+}
+
+// hard_outside.toml: circles outside are brought in by the first step; the one wider than the
+// window's height is held at its middle.
+TEST(HardCases, CirclesOutsideAreBroughtIn) {
+    const Scene s = shipped("hard_outside.toml");
+    World w(s);
+    w.step();
+    const auto x = w.positions();
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_GE(x[2 * i], 0.4 - 1e-12) << i;
+        EXPECT_LE(x[2 * i], 7.6 + 1e-12) << i;
+        EXPECT_GE(x[2 * i + 1], 0.4 - 1e-12) << i;
+        EXPECT_LE(x[2 * i + 1], 3.6 + 1e-12) << i;
+    }
+    EXPECT_EQ(x[7], 2.0);
+    run_to_end(w, s);
+    EXPECT_TRUE(all_finite(w));
+    // check says so.
+    bool warned = false;
+    for (const Advisory& a : advisories(s))
+        warned |= a.warning && a.text.find("wider than the window") != std::string::npos;
+    EXPECT_TRUE(warned);
+}
+
+TEST(HardCases, CircleLargerThanWindowStaysFinite) {
+    const Scene s = shipped("hard_huge_circle.toml");
+    World w(s, 2);
+    run_to_end(w, s);
+    EXPECT_TRUE(all_finite(w));
+    EXPECT_EQ(w.positions()[0], 2.0);
+    EXPECT_EQ(w.positions()[1], 2.0);
+}
+
+// hard_stiff_spring.toml at hω = 1.98 stays bounded over 10⁴ steps; at 2.01 the run stops.
+TEST(HardCases, StiffSpringNearStabilityLimit) {
+    Scene s = shipped("hard_stiff_spring.toml");
+    const RunSummary r = run_scene(s, {});
+    EXPECT_NEAR(r.energy_final, r.energy_initial, 0.05 * r.energy_initial); // bounded, no growth
+    s.h = 2.01 / 99.0;
+    EXPECT_THROW(run_scene(s, {}), RunError);
+}
+
+// hard_energy_drift.toml: 10⁶ Verlet steps of a conservative system; the energy error stays
+// at its O(h²) oscillation, with no drift.
+TEST(HardCases, MillionStepEnergyDrift) {
+    const Scene s = shipped("hard_energy_drift.toml");
+    const RunSummary r = run_scene(s, {});
+    EXPECT_EQ(r.steps, 1000000);
+    // Stiffest hω ≈ 0.011: the shadow-energy oscillation is ~(hω)² ≈ 1e-4 of the energy scale
+    // (spring energy ~1 J here); a drift would grow with the 10⁶ steps.
+    EXPECT_NEAR(r.energy_final, r.energy_initial, 1e-3 * std::abs(r.energy_initial) + 1e-3);
+}
+
+// hard_staggered_damped.toml: the parasitic root grows through a damped run (MISSION §1).
+TEST(HardCases, StaggeredDampedRunGrows) {
+    const RunSummary r = run_scene(shipped("hard_staggered_damped.toml"), {});
+    // The true energy decays as e^{-0.8 t} (to 1e-52 of its start at 150 s); staggered's grows
+    // as e^{+0.8 t} from a parasitic seed of O(h²): far above where it started.
+    EXPECT_GT(r.energy_final, 1e6 * r.energy_initial);
+}
+
+// Collision scenes are bit-identical for any thread count, and pinned.
+TEST(Determinism, CollisionScenesSameForAnyThreadCount) {
+    for (const char* name : {"galton.toml", "hard_same_point.toml", "hourglass.toml"}) {
+        Scene s = shipped(name);
+        s.duration = 2.0;
+        RunOptions one, two, three;
+        one.threads = 1;
+        two.threads = 2;
+        three.threads = 3;
+        const std::string h1 = run_scene(s, one).state_hash;
+        EXPECT_EQ(h1, run_scene(s, two).state_hash) << name;
+        EXPECT_EQ(h1, run_scene(s, three).state_hash) << name;
+    }
+}
+
+TEST(Determinism, GaltonStateHashPinned) {
+    Scene s = shipped("galton.toml");
+    s.duration = 3.0;
+    RunOptions o;
+    o.threads = 2;
+    const RunSummary r = run_scene(s, o);
+    EXPECT_EQ(r.state_hash, "3a1af14839890fde") << "galton.toml (3 s) state_hash is now " << r.state_hash;
+}
+
+// The summary carries the collision statistics.
+TEST(Collisions, SummaryHasOverlapStatistics) {
+    const std::string j = summary_json(run_scene(shipped("head_on.toml"), {}));
+    for (const char* key : {"\"max_overlap\"", "\"mean_overlap\"", "\"max_overlap_radius_fraction\"",
+                            "\"mean_overlap_radius_fraction\"", "\"contacts\": 1", "\"kinetic_energy\""})
+        EXPECT_NE(j.find(key), std::string::npos) << key << "\n" << j;
+}
+
+} // namespace
+} // namespace vbx

@@ -1,0 +1,214 @@
+// Relaxation passes and the window clamp, on hand-built circles: exact geometry where the
+// method has it, the grid against the all-pairs oracle, and determinism across thread counts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "grid.h"
+#include "relax.h"
+#include "rng.h"
+
+namespace vbx {
+namespace {
+
+RelaxBodies bodies(std::initializer_list<Body> list) {
+    RelaxBodies b;
+    std::uint32_t id = 0;
+    for (const Body& c : list) {
+        b.body.push_back(c);
+        b.id.push_back(id++);
+    }
+    return b;
+}
+
+double distance(const Body& p, const Body& q) { return std::hypot(q.x - p.x, q.y - p.y); }
+
+// One pass on one overlapping pair leaves it exactly touching, each circle having moved half the
+// overlap *away* from the other. (The slide's c₁ = c₁ - 0.5δû with δ < 0 would pull them
+// together; this is the sign test.)
+TEST(Relax, PairEndsExactlyTouchingMovingApart) {
+    for (RelaxMode mode : {RelaxMode::jacobi, RelaxMode::gauss_seidel}) {
+        RelaxBodies b = bodies({{1.0, 1.0, 0.5, 1.0}, {1.6, 1.8, 0.7, 1.0}}); // ‖d‖ = 1, overlap 0.2
+        relax_pass_all_pairs(mode, b);
+        // Rounding of a few operations on O(1) numbers.
+        EXPECT_NEAR(distance(b.body[0], b.body[1]), 1.2, 1e-15);
+        // Each moved 0.1 along û = (0.6, 0.8), away from the other.
+        EXPECT_NEAR(b.body[0].x, 1.0 - 0.06, 1e-15);
+        EXPECT_NEAR(b.body[0].y, 1.0 - 0.08, 1e-15);
+        EXPECT_NEAR(b.body[1].x, 1.6 + 0.06, 1e-15);
+        EXPECT_NEAR(b.body[1].y, 1.8 + 0.08, 1e-15);
+    }
+}
+
+// Mass split: shares by inverse mass; a 1000 kg circle moves 1/1001 of the overlap.
+TEST(Relax, MassSplitAndStaticCircles) {
+    RelaxBodies b = bodies({{0.0, 0.0, 0.5, 1.0 / 1000.0}, {0.9, 0.0, 0.5, 1.0}}); // overlap 0.1
+    relax_pass_all_pairs(RelaxMode::gauss_seidel, b);
+    EXPECT_NEAR(b.body[0].x, -0.1 / 1001.0, 1e-15);
+    EXPECT_NEAR(b.body[1].x, 0.9 + 0.1 * 1000.0 / 1001.0, 1e-15);
+    // A static circle (w = 0) never moves; the other takes all of the overlap.
+    RelaxBodies s = bodies({{0.0, 0.0, 0.5, 0.0}, {0.9, 0.0, 0.5, 1.0}});
+    relax_pass_all_pairs(RelaxMode::jacobi, s);
+    EXPECT_EQ(s.body[0].x, 0.0);
+    EXPECT_NEAR(s.body[1].x, 1.0, 1e-15);
+    // Two static circles stay where they are, overlapping.
+    RelaxBodies both = bodies({{0.0, 0.0, 0.5, 0.0}, {0.5, 0.0, 0.5, 0.0}});
+    relax_pass_all_pairs(RelaxMode::gauss_seidel, both);
+    EXPECT_EQ(both.body[1].x, 0.5);
+}
+
+// Coincident centres separate to touching along a fixed direction, never NaN, the same on every run.
+TEST(Relax, CoincidentCentresSeparateDeterministically) {
+    for (RelaxMode mode : {RelaxMode::jacobi, RelaxMode::gauss_seidel}) {
+        RelaxBodies a = bodies({{2.0, 2.0, 0.3, 1.0}, {2.0, 2.0, 0.2, 1.0}});
+        RelaxBodies b = a;
+        relax_pass_all_pairs(mode, a);
+        relax_pass_all_pairs(mode, b);
+        EXPECT_TRUE(std::isfinite(a.body[0].x) && std::isfinite(a.body[1].y));
+        EXPECT_NEAR(distance(a.body[0], a.body[1]), 0.5, 1e-15);
+        EXPECT_EQ(a.body[0].x, b.body[0].x);
+        EXPECT_EQ(a.body[1].y, b.body[1].y);
+    }
+    // The direction depends on the pair, so 500 circles on one point spread in all directions.
+    double ux, uy, vx, vy;
+    coincident_direction(0, 1, ux, uy);
+    coincident_direction(0, 2, vx, vy);
+    EXPECT_NEAR(std::hypot(ux, uy), 1.0, 1e-15);
+    EXPECT_GT(std::abs(ux * vy - uy * vx), 1e-3); // not parallel
+}
+
+// The window clamp: wholly or partly outside moves inside; wider than the window is centred;
+// static circles stay.
+TEST(Relax, WindowClamp) {
+    ThreadPool pool(1);
+    RelaxBodies b = bodies({{-3.0, 2.0, 0.4, 1.0},
+                            {8.1, 5.0, 0.4, 1.0},
+                            {4.0, -0.2, 0.4, 1.0},
+                            {6.0, 1.0, 2.5, 1.0},
+                            {-1.0, -1.0, 0.2, 0.0}});
+    clamp_to_window(b, 8.0, 4.0, pool);
+    EXPECT_EQ(b.body[0].x, 0.4);
+    EXPECT_EQ(b.body[1].x, 7.6);
+    EXPECT_EQ(b.body[1].y, 3.6);
+    EXPECT_EQ(b.body[2].y, 0.4);
+    EXPECT_EQ(b.body[3].x, 5.5); // 2r = 5 fits in width 8: clamped to [2.5, 5.5]
+    EXPECT_EQ(b.body[3].y, 2.0); // 2r = 5 > height 4: held at the middle
+    EXPECT_EQ(b.body[4].x, -1.0);
+}
+
+RelaxBodies random_bodies(std::size_t n, std::uint64_t seed, double size, double rmin, double rmax) {
+    Rng rng(seed);
+    RelaxBodies b;
+    for (std::size_t i = 0; i < n; ++i) {
+        // A few start outside the box: the grid must still find their pairs.
+        b.body.push_back({rng.uniform(-0.05 * size, 1.05 * size), rng.uniform(-0.05 * size, 1.05 * size),
+                          rng.uniform(rmin, rmax), i % 17 == 0 ? 0.0 : 1.0});
+        b.id.push_back(static_cast<std::uint32_t>(i));
+    }
+    return b;
+}
+
+// Reorder bodies into the grid's order, as the World does.
+RelaxBodies in_grid_order(const RelaxBodies& b, UniformGrid& grid, double max_diameter) {
+    std::vector<double> xy;
+    for (const Body& c : b.body) {
+        xy.push_back(c.x);
+        xy.push_back(c.y);
+    }
+    grid.build(xy, max_diameter);
+    RelaxBodies out;
+    for (std::uint32_t i : grid.order()) {
+        out.body.push_back(b.body[i]);
+        out.id.push_back(b.id[i]);
+    }
+    return out;
+}
+
+// The broad phase finds exactly the overlapping pairs all-pairs finds, over mixed radii.
+TEST(Grid, FindsEveryOverlappingPair) {
+    for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+        const RelaxBodies b = random_bodies(600, seed, 20.0, 0.1, 0.6);
+        UniformGrid grid;
+        const RelaxBodies sorted = in_grid_order(b, grid, 1.2);
+        const auto expected = overlapping_pairs_all(b);
+        EXPECT_GT(expected.size(), 100u); // a real test: many pairs
+        EXPECT_EQ(overlapping_pairs(grid, sorted), expected) << "seed " << seed;
+    }
+}
+
+// Every particle lands in exactly one cell, in ascending id within its cell.
+TEST(Grid, CellsPartitionParticles) {
+    const RelaxBodies b = random_bodies(1000, 9, 30.0, 0.2, 0.2);
+    UniformGrid grid;
+    in_grid_order(b, grid, 0.4);
+    std::vector<int> seen(1000, 0);
+    const auto start = grid.cell_start();
+    for (std::size_t c = 0; c + 1 < start.size(); ++c)
+        for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
+            ++seen[grid.order()[k]];
+            if (k > start[c]) {
+                EXPECT_LT(grid.order()[k - 1], grid.order()[k]);
+            }
+        }
+    for (int s : seen) EXPECT_EQ(s, 1);
+    EXPECT_GE(grid.cell(), 0.4);
+}
+
+// Jacobi on the grid equals Jacobi over all pairs up to the order in which each circle's
+// corrections are summed (grid cells vs index order): agreement to rounding.
+// Gauss–Seidel visits pairs in another order than all-pairs (even rows, then odd rows), so its
+// result differs by design; both must remove most of the overlap.
+TEST(Grid, RelaxationAgreesWithAllPairsOracle) {
+    const RelaxBodies b = random_bodies(400, 5, 15.0, 0.2, 0.5);
+    UniformGrid grid;
+    ThreadPool pool(1);
+    RelaxBodies grid_j = in_grid_order(b, grid, 1.0);
+    RelaxBodies all_j = b;
+    relax_pass(RelaxMode::jacobi, grid, grid_j, pool);
+    relax_pass_all_pairs(RelaxMode::jacobi, all_j);
+    for (std::size_t k = 0; k < grid_j.size(); ++k) {
+        const Body& g = grid_j.body[k];
+        const Body& a = all_j.body[grid_j.id[k]];
+        EXPECT_NEAR(g.x, a.x, 1e-13); // sums of ≤ 10 terms of size ≤ 1 in another order
+        EXPECT_NEAR(g.y, a.y, 1e-13);
+    }
+    auto total_overlap = [](RelaxBodies r) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < r.size(); ++i)
+            for (std::size_t j = i + 1; j < r.size(); ++j)
+                sum += std::max(0.0, r.body[i].r + r.body[j].r - distance(r.body[i], r.body[j]));
+        return sum;
+    };
+    RelaxBodies grid_gs = in_grid_order(b, grid, 1.0);
+    RelaxBodies all_gs = b;
+    for (int pass = 0; pass < 20; ++pass) {
+        relax_pass(RelaxMode::gauss_seidel, grid, grid_gs, pool);
+        relax_pass_all_pairs(RelaxMode::gauss_seidel, all_gs);
+    }
+    const double before = total_overlap(b);
+    EXPECT_LT(total_overlap(grid_gs), 0.05 * before);
+    EXPECT_LT(total_overlap(all_gs), 0.05 * before);
+}
+
+// The same pass on 1, 2 and 3 threads gives bit-identical circles.
+TEST(Relax, ThreadCountDoesNotChangeResults) {
+    const RelaxBodies b = random_bodies(5000, 11, 40.0, 0.25, 0.5);
+    UniformGrid grid;
+    const RelaxBodies sorted = in_grid_order(b, grid, 1.0);
+    for (RelaxMode mode : {RelaxMode::jacobi, RelaxMode::gauss_seidel}) {
+        std::vector<RelaxBodies> out;
+        for (unsigned t : {1u, 2u, 3u}) {
+            ThreadPool pool(t);
+            RelaxBodies r = sorted;
+            for (int pass = 0; pass < 3; ++pass) relax_pass(mode, grid, r, pool);
+            out.push_back(r);
+        }
+        for (std::size_t k = 0; k < sorted.size(); ++k) {
+            ASSERT_EQ(out[0].body[k].x, out[1].body[k].x);
+            ASSERT_EQ(out[0].body[k].y, out[2].body[k].y);
+        }
+    }
+}
+
+} // namespace
+} // namespace vbx
