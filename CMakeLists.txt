@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(VERLETBOX_WERROR "Treat warnings as errors" OFF)
 option(VERLETBOX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VERLETBOX_TESTS "Build the test suite" ON)
+option(VERLETBOX_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
@@ -48,6 +49,13 @@ target_link_libraries(verletbox_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt P
 
 add_executable(verletbox src/cli/main.cpp)
 target_link_libraries(verletbox PRIVATE verletbox_lib CLI11::CLI11 verletbox_flags)
+
+if(VERLETBOX_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(micro_benchmarks bench/micro_benchmarks.cpp)
+  target_link_libraries(micro_benchmarks PRIVATE verletbox_lib verletbox_flags benchmark::benchmark)
+  target_compile_definitions(micro_benchmarks PRIVATE VERLETBOX_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+endif()
 
 if(VERLETBOX_TESTS)
   enable_testing()

@@ -308,6 +308,7 @@ bool overlaps(const RelaxBodies& b, std::size_t i, std::size_t j) {
 void add_stats(const RelaxBodies& b, std::size_t i, std::size_t j, OverlapStats& s, double& sum, double& sum_frac) {
     const Body& p = b.body[i];
     const Body& q = b.body[j];
+    if (p.w == 0.0 && q.w == 0.0) return; // two static circles: scenery, not a contact
     const double dx = q.x - p.x, dy = q.y - p.y;
     const double reach = p.r + q.r;
     const double dist = std::sqrt(dx * dx + dy * dy);

@@ -61,7 +61,8 @@ struct OverlapStats {
     double max_overlap_fraction = 0.0, mean_overlap_fraction = 0.0; // overlap / min(r₁, r₂)
 };
 
-/// Overlap statistics over every pair the grid finds (each pair once).
+/// Overlap statistics over every pair the grid finds (each pair once), leaving out pairs of
+/// two static circles (pegs may overlap each other by design).
 OverlapStats overlap_stats(const UniformGrid& grid, const RelaxBodies& b);
 
 /// The pairs (lo id, hi id) that overlap, sorted: what the broad phase must find.

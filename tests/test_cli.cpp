@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 #include "test_support.h"
 
@@ -124,6 +125,28 @@ TEST_F(Cli, CheckDescribesTheScene) {
     EXPECT_NE(r.out.find("integrator: verlet-pc"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("velocity needed by forces: yes"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("h*omega = 0.02"), std::string::npos) << r.out;
+}
+
+// bench prints the documented CSV: the header, then one row per thread count and repeat,
+// with the same accuracy columns whatever the thread count (results do not depend on it).
+TEST_F(Cli, BenchPrintsCsvRows) {
+    const Result r = run("bench " + vbx::test::scene_path("galton.toml") + " --frames 5 --threads 1,2 --repeat 2");
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::istringstream lines(r.out);
+    std::string line;
+    std::getline(lines, line);
+    EXPECT_EQ(line, "scene,particles,threads,frames,ms_per_frame,particle_substeps_per_s,mean_overlap,max_overlap,"
+                    "kinetic_energy");
+    std::vector<std::string> accuracy;
+    int rows = 0;
+    while (std::getline(lines, line)) {
+        ++rows;
+        EXPECT_NE(line.find(",586,"), std::string::npos) << line; // 400 balls + 186 pegs
+        accuracy.push_back(line.substr(line.rfind(',', line.rfind(',', line.rfind(',') - 1) - 1)));
+    }
+    EXPECT_EQ(rows, 4);
+    for (const std::string& a : accuracy) EXPECT_EQ(a, accuracy.front());
+    EXPECT_EQ(run("bench " + vbx::test::scene_path("pendulum_10.toml")).code, 2);
 }
 
 TEST_F(Cli, UsageErrorsExitTwo) {

@@ -8,6 +8,7 @@ packages=(
   libcli11-dev                       # command line
   libfmt-dev                         # formatting (g++ 12 has no std::format)
   libgtest-dev                       # tests
+  libbenchmark-dev                   # micro-benchmarks
 )
 
 missing=()

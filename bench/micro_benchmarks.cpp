@@ -1,0 +1,93 @@
+// Google Benchmark micro-benchmarks of the three hot stages on a settled-looking pile:
+// integration, grid build, and one relaxation pass (Gauss–Seidel and Jacobi), at 1 and 2
+// threads. The state comes from the shipped pile scenes, run for 3 s first.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "grid.h"
+#include "relax.h"
+#include "scene_load.h"
+#include "world.h"
+
+namespace {
+
+std::string scene_for(std::int64_t n) {
+    return std::string(VERLETBOX_SCENES_DIR) + (n >= 100000 ? "/pile_100k.toml" : "/pile_10k.toml");
+}
+
+// One pile state per size, made once: positions after 3 s and the circles in grid order.
+struct PileState {
+    vbx::Scene scene;
+    std::vector<double> xy;
+    vbx::UniformGrid grid;
+    vbx::RelaxBodies bodies;
+};
+
+const PileState& pile(std::int64_t n) {
+    static std::map<std::int64_t, std::unique_ptr<PileState>> cache;
+    auto& slot = cache[n];
+    if (!slot) {
+        slot = std::make_unique<PileState>();
+        slot->scene = vbx::load_scene_file(scene_for(n));
+        vbx::World w(slot->scene, 2);
+        for (int k = 0; k < 8 * 180; ++k) w.step();
+        slot->xy.assign(w.positions().begin(), w.positions().end());
+        slot->grid.build(slot->xy, 1.0);
+        for (std::uint32_t i : slot->grid.order()) {
+            slot->bodies.body.push_back({slot->xy[2 * i], slot->xy[2 * i + 1], 0.5, 1.0});
+            slot->bodies.id.push_back(i);
+        }
+    }
+    return *slot;
+}
+
+void BM_Integrate(benchmark::State& state) {
+    vbx::Scene s = pile(state.range(0)).scene;
+    s.collisions.reset(); // the integrate stage alone: Verlet under gravity
+    vbx::World w(s, static_cast<unsigned>(state.range(1)));
+    for (auto _ : state) w.step();
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(w.size()));
+}
+
+void BM_GridBuild(benchmark::State& state) {
+    const PileState& p = pile(state.range(0));
+    vbx::ThreadPool pool(static_cast<unsigned>(state.range(1)));
+    vbx::UniformGrid grid;
+    for (auto _ : state) {
+        grid.build(p.xy, 1.0, &pool);
+        benchmark::DoNotOptimize(grid.order().data());
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.xy.size() / 2));
+}
+
+template <vbx::RelaxMode Mode>
+void BM_RelaxPass(benchmark::State& state) {
+    const PileState& p = pile(state.range(0));
+    vbx::ThreadPool pool(static_cast<unsigned>(state.range(1)));
+    vbx::RelaxBodies b = p.bodies;
+    for (auto _ : state) {
+        state.PauseTiming();
+        b.body = p.bodies.body; // every pass starts from the same overlaps
+        state.ResumeTiming();
+        vbx::relax_pass(Mode, p.grid, b, pool);
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(b.size()));
+}
+
+void sizes(benchmark::internal::Benchmark* b) {
+    for (std::int64_t n : {10000, 100000})
+        for (std::int64_t t : {1, 2}) b->Args({n, t});
+    b->ArgNames({"circles", "threads"})->Unit(benchmark::kMicrosecond)->UseRealTime();
+}
+
+BENCHMARK(BM_Integrate)->Apply(sizes);
+BENCHMARK(BM_GridBuild)->Apply(sizes);
+BENCHMARK(BM_RelaxPass<vbx::RelaxMode::gauss_seidel>)->Name("BM_RelaxPass/gauss_seidel")->Apply(sizes);
+BENCHMARK(BM_RelaxPass<vbx::RelaxMode::jacobi>)->Name("BM_RelaxPass/jacobi")->Apply(sizes);
+
+} // namespace
+
+BENCHMARK_MAIN();
