@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Runs every `build/release/verletbox …` command shown in README.md with the binary under test,
-# in a scratch folder that sees the repository's scenes/. Each must exit 0.
+# Runs every `build/release/verletbox …` command of the README's ```sh blocks with the binary
+# under test, in a scratch folder that sees the repository's scenes/. Each must exit 0.
+# (```console blocks hold the benchmark commands: minutes long, and CLI-tested elsewhere.)
 set -euo pipefail
 readme="$1"; exe="$2"; repo="$(dirname "$readme")"
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
@@ -12,7 +13,7 @@ while IFS= read -r line; do
   echo "+ $cmd"
   (cd "$work" && eval "$cmd" >/dev/null)
   count=$((count + 1))
-done < <(grep -E '^build/release/verletbox ' "$readme")
+done < <(awk '/^```/ { insh = ($0 == "```sh"); next } insh && /^build\/release\/verletbox / { print }' "$readme")
 (( count >= 4 )) || { echo "found only $count README commands"; exit 1; }
 grep -q '^0.3,0,0,1.2,0,2$' "$work/out/exercise3.csv"   # the README's exercise 3 output
 echo "readme: $count commands ran"
