@@ -14,6 +14,15 @@ option(VERLETBOX_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(fmt 9 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# stb is used as headers only (each implementation compiled once in png_io.cpp or
+# png_stb_default.cpp), so only its include directory is taken.
+pkg_check_modules(STB REQUIRED stb)
+add_library(stb_headers INTERFACE)
+target_include_directories(stb_headers SYSTEM INTERFACE ${STB_INCLUDE_DIRS})
 
 # Warnings and floating-point rules for our own targets only (never for dependencies).
 # -ffp-contract=off: no fused multiply-add, so results do not depend on what the
@@ -30,22 +39,29 @@ if(VERLETBOX_SANITIZE)
 endif()
 
 add_library(verletbox_lib STATIC
-  src/atomic_file.cpp
-  src/grid.cpp
-  src/relax.cpp
-  src/thread_pool.cpp
   src/advisories.cpp
+  src/atomic_file.cpp
   src/bench.cpp
   src/forces.cpp
+  src/frame_draw.cpp
+  src/frame_output.cpp
+  src/gl_osmesa.cpp
+  src/grid.cpp
   src/integrators.cpp
   src/pendulum.cpp
+  src/png_io.cpp
+  src/png_stb_default.cpp
+  src/relax.cpp
+  src/render_gl.cpp
   src/scene_fields.cpp
   src/scene_load.cpp
   src/simulation.cpp
+  src/thread_pool.cpp
   src/world.cpp
 )
 target_include_directories(verletbox_lib PUBLIC src)
-target_link_libraries(verletbox_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt PRIVATE verletbox_flags)
+target_link_libraries(verletbox_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt
+                                     PRIVATE verletbox_flags PkgConfig::OSMESA ZLIB::ZLIB stb_headers Threads::Threads)
 
 add_executable(verletbox src/cli/main.cpp)
 target_link_libraries(verletbox PRIVATE verletbox_lib CLI11::CLI11 verletbox_flags)

@@ -9,8 +9,12 @@
 
 #include "atomic_file.h"
 #include "errors.h"
+#include "frame_draw.h"
+#include "frame_output.h"
 #include "hash.h"
 #include "pendulum.h"
+#include "png_io.h"
+#include "render_gl.h"
 #include "world.h"
 
 namespace vbx {
@@ -47,6 +51,50 @@ private:
     bool shown_ = false;
 };
 
+/// Rendering for a run: the renderer and wherever its frames go, with the time each part took.
+class FrameOutput {
+public:
+    FrameOutput(const Scene& s, const RunOptions& o) {
+        const RenderDef r = s.render.value_or(RenderDef{});
+        renderer_ = std::make_unique<Renderer>(r.width, r.height, s.width, s.height, r.background);
+        if (!o.frames_dir.empty())
+            writer_ = std::make_unique<FrameWriter>(o.frames_dir, r.width, r.height, o.encode_threads);
+        if (!o.video.empty())
+            video_ = std::make_unique<VideoPipe>(o.video, r.width, r.height, 1.0 / s.frame_interval());
+    }
+    double pixel() const { return 1.0 / renderer_->scale(); }
+    void write(const FrameDraw& frame) {
+        auto t0 = Clock::now();
+        renderer_->draw(frame);
+        std::vector<std::uint8_t> rgba;
+        renderer_->read_rgba(rgba); // waits for the GL work: drawing time lands here
+        auto t1 = Clock::now();
+        timing_.render += std::chrono::duration<double>(t1 - t0).count();
+        if (video_) video_->write(rgba);
+        if (writer_) writer_->submit(frames_, std::move(rgba));
+        timing_.wait += seconds_since(t1);
+        ++frames_;
+    }
+    void finish() {
+        if (writer_) writer_->finish();
+        if (video_) video_->finish();
+        if (writer_) timing_.encode = writer_->encode_seconds();
+    }
+    std::int64_t frames() const { return frames_; }
+    RenderTiming& timing() { return timing_; }
+    std::string describe() const { return renderer_->context().describe(); }
+
+private:
+    std::unique_ptr<Renderer> renderer_;
+    std::unique_ptr<FrameWriter> writer_;
+    std::unique_ptr<VideoPipe> video_;
+    RenderTiming timing_;
+    std::int64_t frames_ = 0;
+};
+
+bool wants_frames(const RunOptions& o) { return !o.frames_dir.empty() || !o.video.empty(); }
+bool stop_requested(const RunOptions& o) { return o.stop && o.stop->load(); }
+
 std::int64_t total_steps(const Scene& s, const RunOptions& o) {
     return o.duration ? std::max<std::int64_t>(1, std::llround(*o.duration / s.h)) : s.steps();
 }
@@ -72,16 +120,38 @@ RunSummary run_world(const Scene& s, const RunOptions& o) {
         csv = std::make_unique<AtomicFile>(o.state_csv);
         csv->stream() << "t,id,x,y,vx,vy\n";
     }
+    std::unique_ptr<FrameOutput> frames;
+    if (wants_frames(o)) frames = std::make_unique<FrameOutput>(s, o);
+    auto output_frame = [&] {
+        write_frame();
+        if (frames) frames->write(frame_for_world(s, world, frames->pixel()));
+    };
     r.energy_initial = world.kinetic_energy() + world.potential_energy();
-    write_frame();
+    output_frame();
     Progress progress(o.progress, total);
     const auto start = Clock::now();
+    double simulate = 0.0;
     for (std::int64_t k = 1; k <= total; ++k) {
+        const auto t0 = Clock::now();
         world.step();
-        if (is_frame(k, total, s.substeps)) write_frame();
+        simulate += seconds_since(t0);
+        if (is_frame(k, total, s.substeps)) {
+            output_frame();
+            if (stop_requested(o)) { // the frame in hand is complete: stop here
+                r.interrupted = true;
+                break;
+            }
+        }
         progress.update(k);
     }
     r.wall_seconds = seconds_since(start);
+    if (frames) {
+        frames->finish();
+        frames->timing().simulate = simulate;
+        r.timing = frames->timing();
+        r.frames_written = frames->frames();
+        r.gl_description = frames->describe();
+    }
     r.energy_final = world.kinetic_energy() + world.potential_energy();
     r.steps = world.steps_taken();
     r.final_time = world.time();
@@ -90,7 +160,7 @@ RunSummary run_world(const Scene& s, const RunOptions& o) {
     r.state_hash = world.state_hash();
     r.kinetic_energy = world.kinetic_energy();
     if (s.collisions) r.overlaps = world.overlap_stats();
-    if (csv) csv->commit();
+    if (csv && !r.interrupted) csv->commit(); // an interrupted run leaves no partial CSV
     return r;
 }
 
@@ -114,8 +184,14 @@ RunSummary run_pendulum(const Scene& s, const RunOptions& o) {
     // E = m l² (½w² + (g/l)(1 - cos θ)), J.
     const double scale = p.bob_mass * p.length * p.length;
     RunSummary r;
+    std::unique_ptr<FrameOutput> frames;
+    if (wants_frames(o)) frames = std::make_unique<FrameOutput>(s, o);
+    auto output_frame = [&] {
+        write_frame();
+        if (frames) frames->write(frame_for_pendulum(s, st.x[0], frames->pixel()));
+    };
     r.energy_initial = scale * pendulum_energy(sys.g_over_l, st.x[0], st.v[0]);
-    write_frame();
+    output_frame();
     Progress progress(o.progress, total);
     const auto start = Clock::now();
     for (std::int64_t k = 1; k <= total; ++k) {
@@ -125,10 +201,22 @@ RunSummary run_pendulum(const Scene& s, const RunOptions& o) {
             throw RunError(fmt::format("step {} (t = {:g} s): the pendulum's state is non-finite (theta = {}, w = {})",
                                        k, st.t, st.x[0], st.v[0]));
         detector.observe(st.t, st.v[0]);
-        if (is_frame(k, total, s.substeps)) write_frame();
+        if (is_frame(k, total, s.substeps)) {
+            output_frame();
+            if (stop_requested(o)) {
+                r.interrupted = true;
+                break;
+            }
+        }
         progress.update(k);
     }
     r.wall_seconds = seconds_since(start);
+    if (frames) {
+        frames->finish();
+        r.timing = frames->timing();
+        r.frames_written = frames->frames();
+        r.gl_description = frames->describe();
+    }
     r.energy_final = scale * pendulum_energy(sys.g_over_l, st.x[0], st.v[0]);
     r.kinetic_energy = 0.5 * scale * st.v[0] * st.v[0];
     r.steps = st.step;
@@ -146,9 +234,35 @@ RunSummary run_pendulum(const Scene& s, const RunOptions& o) {
     pr.period_small_angle = pendulum_period_small_angle(p.length, p.g);
     pr.crossings = detector.crossings().size();
     r.pendulum = pr;
-    if (csv) csv->commit();
+    if (csv && !r.interrupted) csv->commit();
     return r;
 }
+
+} // namespace
+
+void render_frame_at(const Scene& s, double t, const std::string& png_path, unsigned threads) {
+    const std::int64_t steps = std::llround(t / s.h);
+    const RenderDef rd = s.render.value_or(RenderDef{});
+    Renderer renderer(rd.width, rd.height, s.width, s.height, rd.background);
+    std::vector<std::uint8_t> rgba;
+    if (s.pendulum) {
+        const PendulumDef& p = *s.pendulum;
+        PendulumSystem sys{p.g / p.length};
+        IntegratorState st(1);
+        st.x[0] = p.theta0;
+        st.v[0] = p.omega0;
+        for (std::int64_t k = 0; k < steps; ++k) step(s.integrator, s.h, sys, st);
+        renderer.draw(frame_for_pendulum(s, st.x[0], 1.0 / renderer.scale()));
+    } else {
+        World world(s, threads);
+        for (std::int64_t k = 0; k < steps; ++k) world.step();
+        renderer.draw(frame_for_world(s, world, 1.0 / renderer.scale()));
+    }
+    renderer.read_rgba(rgba);
+    write_file_atomic(png_path, encode_png(rgba.data(), rd.width, rd.height));
+}
+
+namespace {
 
 std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
 
@@ -183,6 +297,14 @@ std::string summary_json(const RunSummary& r) {
         out += fmt::format("  \"max_overlap_radius_fraction\": {},\n  \"mean_overlap_radius_fraction\": {},\n",
                            json_number(o.max_overlap_fraction), json_number(o.mean_overlap_fraction));
         out += fmt::format("  \"overlapping_pairs\": {},\n  \"contacts\": {}", o.overlapping, o.contacts);
+    }
+    if (r.timing) {
+        const RenderTiming& t = *r.timing;
+        out += fmt::format(",\n  \"frames_written\": {},\n  \"gl\": \"{}\",\n", r.frames_written, r.gl_description);
+        out += fmt::format("  \"time_simulate_s\": {},\n  \"time_render_readback_s\": {},\n", json_number(t.simulate),
+                           json_number(t.render));
+        out += fmt::format("  \"time_encode_s\": {},\n  \"time_waiting_for_encoder_s\": {}", json_number(t.encode),
+                           json_number(t.wait));
     }
     if (r.pendulum) {
         const PendulumResult& p = *r.pendulum;

@@ -1,6 +1,7 @@
 #pragma once
 // Running a scene from start to end: the particle world or the angle pendulum, with the state
 // written per frame and a summary at the end. Shared by the CLI, the tests and the benchmarks.
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,10 +12,19 @@
 namespace vbx {
 
 struct RunOptions {
-    std::optional<double> duration; // overrides the scene's, s
-    std::string state_csv;          // empty: no state file
-    bool progress = false;          // a progress line on stderr (the CLI sets it on terminals)
-    unsigned threads = 1;           // collision-stage threads; results are the same for any count
+    std::optional<double> duration;          // overrides the scene's, s
+    std::string state_csv;                   // empty: no state file
+    bool progress = false;                   // a progress line on stderr (the CLI sets it on terminals)
+    unsigned threads = 1;                    // collision-stage threads; results are the same for any count
+    std::string frames_dir;                  // render DIR/frame_000000.png, … (empty: no frames)
+    std::string video;                       // pipe frames to ffmpeg into this file (empty: no video)
+    unsigned encode_threads = 2;             // PNG workers
+    const std::atomic<bool>* stop = nullptr; // once true: finish the frame in hand, then stop
+};
+
+/// Where a rendered run's time went, s (encode is summed over the PNG workers).
+struct RenderTiming {
+    double simulate = 0.0, render = 0.0, readback = 0.0, encode = 0.0, wait = 0.0;
 };
 
 struct PendulumResult {
@@ -37,10 +47,18 @@ struct RunSummary {
     std::optional<PendulumResult> pendulum;
     std::optional<OverlapStats> overlaps; // scenes with collisions: at the end of the run
     double kinetic_energy = 0.0;          // J, at the end
+    std::int64_t frames_written = 0;      // rendered frames (PNG files or video frames)
+    std::optional<RenderTiming> timing;   // when frames were rendered
+    std::string gl_description;           // which GL drew them
+    bool interrupted = false;             // stopped early by RunOptions::stop
 };
 
-/// Run the scene to its end. Throws RunError on non-finite state, std::runtime_error on I/O.
+/// Run the scene to its end (or until options.stop). Throws RunError on non-finite state,
+/// std::runtime_error on I/O or GL failure.
 RunSummary run_scene(const Scene& scene, const RunOptions& options);
+
+/// Run the scene to time t (rounded to a whole step) and write that one frame to `png_path`.
+void render_frame_at(const Scene& scene, double t, const std::string& png_path, unsigned threads = 1);
 
 /// The summary as one JSON object (non-finite numbers as null).
 std::string summary_json(const RunSummary& summary);

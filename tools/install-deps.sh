@@ -9,6 +9,9 @@ packages=(
   libfmt-dev                         # formatting (g++ 12 has no std::format)
   libgtest-dev                       # tests
   libbenchmark-dev                   # micro-benchmarks
+  libosmesa6-dev                     # off-screen OpenGL (Mesa llvmpipe)
+  libstb-dev                         # PNG encode/decode
+  zlib1g-dev                         # the PNG encoder's deflate
 )
 
 missing=()

@@ -1,7 +1,9 @@
 // verletbox: the command line. All behaviour lives in the library; this file parses flags,
-// calls it, and maps outcomes to exit codes: 0 success, 1 I/O failure, 2 bad scene or usage,
-// 3 the run became non-finite.
+// calls it, and maps outcomes to exit codes: 0 success, 1 I/O or GL failure, 2 bad scene or
+// usage, 3 the run became non-finite, 130 interrupted (Ctrl-C or SIGTERM).
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -16,6 +18,7 @@
 #include "atomic_file.h"
 #include "bench.h"
 #include "errors.h"
+#include "frame_output.h"
 #include "scene_load.h"
 #include "simulation.h"
 #include "thread_pool.h"
@@ -25,6 +28,16 @@ namespace {
 constexpr int kExitIo = 1;
 constexpr int kExitScene = 2;
 constexpr int kExitRun = 3;
+constexpr int kExitInterrupted = 130;
+
+// Ctrl-C asks the run to stop after the frame in hand; a second Ctrl-C ends the process.
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int sig) {
+    if (g_stop.exchange(true)) {
+        std::signal(sig, SIG_DFL);
+        std::raise(sig);
+    }
+}
 
 int check(const std::string& path) {
     const vbx::Scene scene = vbx::load_scene_file(path);
@@ -35,7 +48,7 @@ int check(const std::string& path) {
 }
 
 struct RunArgs {
-    std::string scene, state_csv, summary_json;
+    std::string scene, state_csv, summary_json, out_dir, video;
     std::optional<double> duration;
     unsigned threads = 0; // 0: all hardware threads
     bool quiet = false;
@@ -85,7 +98,21 @@ int run(RunArgs args) {
     options.state_csv = args.state_csv;
     options.progress = !args.quiet && ::isatty(STDERR_FILENO);
     options.threads = thread_count(args.threads);
+    options.frames_dir = args.out_dir;
+    options.video = args.video;
+    if (!args.video.empty() && !vbx::VideoPipe::available()) {
+        fmt::print(stderr, "verletbox: --video needs ffmpeg on PATH (Debian: apt-get install ffmpeg)\n");
+        return kExitScene;
+    }
+    options.stop = &g_stop;
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
     const vbx::RunSummary summary = vbx::run_scene(scene, options);
+    if (summary.interrupted) {
+        fmt::print(stderr, "{}: interrupted at t = {:g} s: {} complete frame(s) written, no partial files\n",
+                   args.scene, summary.final_time, summary.frames_written);
+        return kExitInterrupted;
+    }
 
     const std::string json = vbx::summary_json(summary);
     if (args.summary_json == "-") {
@@ -95,9 +122,17 @@ int run(RunArgs args) {
         out.stream() << json;
         out.commit();
     }
-    if (!args.quiet && args.summary_json != "-")
+    if (!args.quiet && args.summary_json != "-") {
         fmt::print("{}: {} steps to t = {:g} s, energy {:.6g} -> {:.6g} J, state {}\n", args.scene, summary.steps,
                    summary.final_time, summary.energy_initial, summary.energy_final, summary.state_hash);
+        if (summary.timing) {
+            const vbx::RenderTiming& t = *summary.timing;
+            fmt::print("{} frames at {:.1f} frames/s: simulate {:.2f} s, render + read back {:.2f} s, encode {:.2f} s "
+                       "(on workers), waiting for encoders {:.2f} s\n",
+                       summary.frames_written, static_cast<double>(summary.frames_written) / summary.wall_seconds,
+                       t.simulate, t.render, t.encode, t.wait);
+        }
+    }
     return 0;
 }
 
@@ -117,9 +152,18 @@ int main(int argc, char** argv) {
     run_cmd->add_option("--state-csv", run_args.state_csv, "Write t,id,x,y,vx,vy per particle per frame");
     run_cmd->add_option("--summary-json", run_args.summary_json, "Write the run summary as JSON ('-': stdout)");
     run_cmd->add_option("--duration", run_args.duration, "Override the scene's duration, s");
+    run_cmd->add_option("--out", run_args.out_dir, "Render frames to DIR/frame_000000.png, …");
+    run_cmd->add_option("--video", run_args.video, "Render frames into a video file through ffmpeg");
     run_cmd->add_option("--threads", run_args.threads, "Threads for the collision stages (default: all)")
         ->check(CLI::Range(1u, 256u));
     run_cmd->add_flag("--quiet,-q", run_args.quiet, "No progress line and no closing summary line");
+
+    std::string frame_scene, frame_out;
+    double frame_time = 0.0;
+    auto* frame_cmd = app.add_subcommand("frame", "Render the scene at one time into one PNG");
+    frame_cmd->add_option("scene", frame_scene, "Scene file (TOML)")->required();
+    frame_cmd->add_option("--time", frame_time, "Time to render, s (default 0)")->check(CLI::Range(0.0, 1e9));
+    frame_cmd->add_option("--out", frame_out, "PNG file to write")->required();
 
     BenchArgs bench_args;
     auto* bench_cmd = app.add_subcommand("bench", "Time a scene and print CSV: one row per run");
@@ -144,6 +188,11 @@ int main(int argc, char** argv) {
         if (*check_cmd) return check(check_path);
         if (*run_cmd) return run(run_args);
         if (*bench_cmd) return bench(bench_args);
+        if (*frame_cmd) {
+            vbx::render_frame_at(vbx::load_scene_file(frame_scene), frame_time, frame_out,
+                                 vbx::ThreadPool::hardware_threads());
+            return 0;
+        }
     } catch (const vbx::SceneError& e) {
         fmt::print(stderr, "{}\n", e.what());
         return kExitScene;

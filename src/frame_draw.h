@@ -1,0 +1,21 @@
+#pragma once
+// What a frame shows: the scene's circles, springs, anchors and pendulum rod as primitives for
+// the renderer, coloured by particle, by speed or by group.
+#include "render_gl.h"
+#include "scene.h"
+
+namespace vbx {
+
+class World;
+
+/// The particle world at its current state. `pixel` is the size of one pixel in metres (markers
+/// for anchors are drawn a few pixels wide whatever the zoom).
+FrameDraw frame_for_world(const Scene& scene, World& world, double pixel);
+/// The angle pendulum at angle θ: pivot, rod and bob.
+FrameDraw frame_for_pendulum(const Scene& scene, double theta, double pixel);
+
+/// The speed that maps to the top of the speed colour ramp: √(2|g|H) or the fastest initial
+/// speed, at least 1 m/s; fixed per scene so colours do not flicker between frames.
+double speed_scale(const Scene& scene);
+
+} // namespace vbx
