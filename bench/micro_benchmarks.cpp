@@ -7,7 +7,10 @@
 #include <memory>
 #include <string>
 
+#include "frame_draw.h"
 #include "grid.h"
+#include "png_io.h"
+#include "render_gl.h"
 #include "relax.h"
 #include "scene_load.h"
 #include "world.h"
@@ -76,6 +79,31 @@ void BM_RelaxPass(benchmark::State& state) {
     }
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(b.size()));
 }
+
+// A 1280 × 720 (0.92 MP) frame of pile_5k after 3 s, coloured by speed: the PNG encoders
+// compared on the same pixels in one run. Counters: bytes of the file.
+const std::vector<std::uint8_t>& circle_frame() {
+    static std::vector<std::uint8_t> rgba;
+    if (rgba.empty()) {
+        vbx::Scene s = vbx::load_scene_file(std::string(VERLETBOX_SCENES_DIR) + "/pile_5k.toml");
+        vbx::World w(s, 2);
+        for (int k = 0; k < 8 * 180; ++k) w.step();
+        vbx::Renderer r(1280, 720, s.width, s.height, 0x101018);
+        r.draw(vbx::frame_for_world(s, w, 1.0 / r.scale()));
+        r.read_rgba(rgba);
+    }
+    return rgba;
+}
+
+template <vbx::PngEncoder Encoder>
+void BM_EncodePng(benchmark::State& state) {
+    const auto& rgba = circle_frame();
+    std::size_t size = 0;
+    for (auto _ : state) size = vbx::encode_png(rgba.data(), 1280, 720, Encoder).size();
+    state.counters["bytes"] = static_cast<double>(size);
+}
+BENCHMARK(BM_EncodePng<vbx::PngEncoder::stb_default>)->Name("BM_EncodePng/stb_default")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EncodePng<vbx::PngEncoder::fast>)->Name("BM_EncodePng/fast")->Unit(benchmark::kMillisecond);
 
 void sizes(benchmark::internal::Benchmark* b) {
     for (std::int64_t n : {10000, 100000})

@@ -25,18 +25,27 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-/// "step 120000/1000000 (12%), 3.1 s left" on stderr, once the run has taken a second.
+/// "step 120000/1000000 (12%), 3.1 s left" on stderr once the run has taken a second; for a
+/// rendered run "frame 120/600, 41.3 frames/s, 11.6 s left".
 class Progress {
 public:
-    Progress(bool enabled, std::int64_t total) : enabled_(enabled), total_(total), start_(Clock::now()) {}
+    Progress(bool enabled, std::int64_t total, int substeps, bool frames)
+        : enabled_(enabled), total_(total), substeps_(substeps), frames_(frames), start_(Clock::now()) {}
     void update(std::int64_t done) {
         if (!enabled_ || (done & 63) != 0) return;
         const double elapsed = seconds_since(start_);
         if (elapsed < 1.0 || elapsed - last_ < 0.25) return;
         last_ = elapsed;
         const double frac = static_cast<double>(done) / static_cast<double>(total_);
-        std::fprintf(stderr, "\rstep %lld/%lld (%3.0f%%), %.1f s left   ", static_cast<long long>(done),
-                     static_cast<long long>(total_), 100.0 * frac, elapsed * (1.0 - frac) / frac);
+        const double left = elapsed * (1.0 - frac) / frac;
+        if (frames_) {
+            const std::int64_t f = done / substeps_, ft = (total_ + substeps_ - 1) / substeps_;
+            std::fprintf(stderr, "\rframe %lld/%lld, %.1f frames/s, %.1f s left   ", static_cast<long long>(f),
+                         static_cast<long long>(ft), static_cast<double>(f) / elapsed, left);
+        } else {
+            std::fprintf(stderr, "\rstep %lld/%lld (%3.0f%%), %.1f s left   ", static_cast<long long>(done),
+                         static_cast<long long>(total_), 100.0 * frac, left);
+        }
         shown_ = true;
     }
     ~Progress() {
@@ -46,6 +55,8 @@ public:
 private:
     bool enabled_;
     std::int64_t total_;
+    int substeps_;
+    bool frames_;
     Clock::time_point start_;
     double last_ = 0.0;
     bool shown_ = false;
@@ -128,7 +139,7 @@ RunSummary run_world(const Scene& s, const RunOptions& o) {
     };
     r.energy_initial = world.kinetic_energy() + world.potential_energy();
     output_frame();
-    Progress progress(o.progress, total);
+    Progress progress(o.progress, total, s.substeps, frames != nullptr);
     const auto start = Clock::now();
     double simulate = 0.0;
     for (std::int64_t k = 1; k <= total; ++k) {
@@ -192,7 +203,7 @@ RunSummary run_pendulum(const Scene& s, const RunOptions& o) {
     };
     r.energy_initial = scale * pendulum_energy(sys.g_over_l, st.x[0], st.v[0]);
     output_frame();
-    Progress progress(o.progress, total);
+    Progress progress(o.progress, total, s.substeps, frames != nullptr);
     const auto start = Clock::now();
     for (std::int64_t k = 1; k <= total; ++k) {
         step(s.integrator, s.h, sys, st);

@@ -10,6 +10,7 @@ set(VERLETBOX_TESTS
   test_cli
   test_relax
   test_collisions
+  test_render
 )
 
 foreach(name IN LISTS VERLETBOX_TESTS)

@@ -9,6 +9,12 @@
 #include <sys/wait.h>
 #include <vector>
 
+#include <csignal>
+#include <thread>
+
+#include <unistd.h>
+
+#include "png_io.h"
 #include "test_support.h"
 
 namespace {
@@ -147,6 +153,91 @@ TEST_F(Cli, BenchPrintsCsvRows) {
     EXPECT_EQ(rows, 4);
     for (const std::string& a : accuracy) EXPECT_EQ(a, accuracy.front());
     EXPECT_EQ(run("bench " + vbx::test::scene_path("pendulum_10.toml")).code, 2);
+}
+
+std::vector<std::string> files(const fs::path& dir) {
+    std::vector<std::string> out;
+    if (!fs::exists(dir)) return out;
+    for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::string bytes(const fs::path& p) { return read(p); }
+
+// --out writes frame_000000.png … one per frame (t = 0 included), each a complete PNG.
+TEST_F(Cli, RenderFramesToDirectory) {
+    const fs::path out = dir_ / "frames";
+    const Result r = run("run " + vbx::test::scene_path("drop.toml") + " -q --duration 0.5 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto names = files(out);
+    ASSERT_EQ(names.size(), 31u); // 0.5 s at 60 frames/s, and the first frame
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        EXPECT_EQ(names[i], "frame_" + std::string(6 - std::to_string(i).size(), '0') + std::to_string(i) + ".png");
+        std::vector<std::uint8_t> rgba;
+        int w = 0, h = 0;
+        std::string error;
+        ASSERT_TRUE(vbx::read_png((out / names[i]).string(), rgba, w, h, error)) << names[i] << ": " << error;
+        EXPECT_EQ(w, 800);
+    }
+}
+
+// Byte-identical PNGs across runs, and with llvmpipe on one thread (LP_NUM_THREADS=1).
+TEST_F(Cli, FramesAreByteIdenticalAcrossRunsAndLlvmpipeThreads) {
+    const std::string scene = vbx::test::scene_path("galton.toml");
+    ASSERT_EQ(run("frame " + scene + " --time 1.5 --out " + (dir_ / "a.png").string()).code, 0);
+    ASSERT_EQ(run("frame " + scene + " --time 1.5 --out " + (dir_ / "b.png").string()).code, 0);
+    const std::string cmd = "LP_NUM_THREADS=1 " + std::string(VERLETBOX_EXE) + " frame " + scene +
+                            " --time 1.5 --out " + (dir_ / "c.png").string();
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    EXPECT_EQ(bytes(dir_ / "a.png"), bytes(dir_ / "b.png"));
+    EXPECT_EQ(bytes(dir_ / "a.png"), bytes(dir_ / "c.png"));
+    EXPECT_GT(bytes(dir_ / "a.png").size(), 1000u);
+}
+
+// SIGINT during a rendered run: the frame in hand is finished, every file left is a complete
+// PNG, numbered without gaps, no temporary is left, and the exit code is 130.
+TEST_F(Cli, InterruptLeavesOnlyCompleteFrames) {
+    const fs::path out = dir_ / "frames";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        std::freopen("/dev/null", "w", stdout);
+        std::freopen("/dev/null", "w", stderr);
+        const std::string scene = vbx::test::scene_path("pile_5k.toml");
+        execl(VERLETBOX_EXE, VERLETBOX_EXE, "run", scene.c_str(), "-q", "--out", out.c_str(), nullptr);
+        _exit(127);
+    }
+    // Wait until a few frames exist, then interrupt (at most 60 s).
+    for (int i = 0; i < 600 && files(out).size() < 5; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_EQ(kill(pid, SIGINT), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    const auto names = files(out);
+    ASSERT_GE(names.size(), 5u);
+    EXPECT_LT(names.size(), 601u); // it stopped early
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        EXPECT_EQ(names[i], vbx::test::frame_name(i));
+        std::vector<std::uint8_t> rgba;
+        int w = 0, h = 0;
+        std::string error;
+        EXPECT_TRUE(vbx::read_png((out / names[i]).string(), rgba, w, h, error)) << names[i] << ": " << error;
+    }
+}
+
+TEST_F(Cli, VideoNeedsFfmpeg) {
+    const Result r = run("run " + vbx::test::scene_path("drop.toml") + " -q --duration 0.2 --video " +
+                         (dir_ / "v.mp4").string());
+    if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+        EXPECT_EQ(r.code, 2);
+        EXPECT_NE(r.out.find("--video needs ffmpeg"), std::string::npos) << r.out;
+        EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+    } else {
+        EXPECT_EQ(r.code, 0) << r.out;
+        EXPECT_GT(fs::file_size(dir_ / "v.mp4"), 100u);
+    }
 }
 
 TEST_F(Cli, UsageErrorsExitTwo) {

@@ -67,4 +67,9 @@ inline double fitted_order(const std::vector<double>& hs, const std::vector<doub
 
 inline std::string scene_path(const std::string& name) { return std::string(VERLETBOX_SCENES_DIR) + "/" + name; }
 
+inline std::string frame_name(std::size_t i) {
+    std::string n = std::to_string(i);
+    return "frame_" + std::string(6 - n.size(), '0') + n + ".png";
+}
+
 } // namespace vbx::test
