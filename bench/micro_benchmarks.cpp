@@ -10,8 +10,8 @@
 #include "frame_draw.h"
 #include "grid.h"
 #include "png_io.h"
-#include "render_gl.h"
 #include "relax.h"
+#include "render_gl.h"
 #include "scene_load.h"
 #include "world.h"
 

@@ -228,8 +228,8 @@ TEST_F(Cli, InterruptLeavesOnlyCompleteFrames) {
 }
 
 TEST_F(Cli, VideoNeedsFfmpeg) {
-    const Result r = run("run " + vbx::test::scene_path("drop.toml") + " -q --duration 0.2 --video " +
-                         (dir_ / "v.mp4").string());
+    const Result r =
+        run("run " + vbx::test::scene_path("drop.toml") + " -q --duration 0.2 --video " + (dir_ / "v.mp4").string());
     if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
         EXPECT_EQ(r.code, 2);
         EXPECT_NE(r.out.find("--video needs ffmpeg"), std::string::npos) << r.out;

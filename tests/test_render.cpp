@@ -82,7 +82,7 @@ TEST(Render, CirclesWhereTheWorldSaysYUp) {
     // The static circle: a dark fill (0.45 of its colour) and a light rim.
     const auto centre = img.at(150, 50);
     EXPECT_NEAR(centre[0], 0.45 * f.circles[2].rgba[0], 1.0); // one level of rounding
-    const auto ring = img.at(150 + 13, 50); // pixel centre 13.5 px out; 15 px radius, rim at 13.75 px
+    const auto ring = img.at(150 + 13, 50);                   // pixel centre 13.5 px out; 15 px radius, rim at 13.75 px
     EXPECT_GT(ring[0], 180);
     // Elsewhere, background.
     EXPECT_EQ(img.at(100, 90), background);
