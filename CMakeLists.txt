@@ -15,6 +15,7 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(box2d 2.4 REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -42,6 +43,8 @@ add_library(verletbox_lib STATIC
   src/advisories.cpp
   src/atomic_file.cpp
   src/bench.cpp
+  src/box2d_reference.cpp
+  src/compare.cpp
   src/forces.cpp
   src/frame_draw.cpp
   src/frame_output.cpp
@@ -61,7 +64,7 @@ add_library(verletbox_lib STATIC
 )
 target_include_directories(verletbox_lib PUBLIC src)
 target_link_libraries(verletbox_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt
-                                     PRIVATE verletbox_flags PkgConfig::OSMESA ZLIB::ZLIB stb_headers Threads::Threads)
+                                     PRIVATE verletbox_flags PkgConfig::OSMESA ZLIB::ZLIB stb_headers Threads::Threads box2d::box2d)
 
 add_executable(verletbox src/cli/main.cpp)
 target_link_libraries(verletbox PRIVATE verletbox_lib CLI11::CLI11 verletbox_flags)

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "box2d_reference.h"
 #include "world.h"
 
 namespace vbx {
@@ -21,6 +22,27 @@ BenchRow bench_scene(const Scene& scene, std::int64_t frames, unsigned threads) 
     r.frames = frames;
     r.ms_per_frame = 1e3 * seconds / static_cast<double>(frames);
     r.particle_substeps_per_s = static_cast<double>(world.size()) * static_cast<double>(steps) / seconds;
+    const OverlapStats o = world.overlap_stats();
+    r.mean_overlap = o.mean_overlap;
+    r.max_overlap = o.max_overlap;
+    r.kinetic_energy = world.kinetic_energy();
+    return r;
+}
+
+BenchRow bench_box2d(const Scene& scene, std::int64_t frames) {
+    Box2dWorld world(scene);
+    const auto start = std::chrono::steady_clock::now();
+    for (std::int64_t f = 0; f < frames; ++f) world.step_frame();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    BenchRow r;
+    r.engine = "box2d";
+    r.scene = scene.source;
+    r.particles = world.size();
+    r.threads = 1;
+    r.frames = frames;
+    r.ms_per_frame = 1e3 * seconds / static_cast<double>(frames);
+    r.particle_substeps_per_s =
+        static_cast<double>(world.size()) * static_cast<double>(frames * scene.box2d.substeps) / seconds;
     const OverlapStats o = world.overlap_stats();
     r.mean_overlap = o.mean_overlap;
     r.max_overlap = o.max_overlap;

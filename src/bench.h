@@ -9,6 +9,7 @@
 namespace vbx {
 
 struct BenchRow {
+    std::string engine = "verletbox";
     std::string scene;
     std::size_t particles = 0;
     unsigned threads = 1;
@@ -21,9 +22,14 @@ struct BenchRow {
 
 /// Run `frames` frames (each the scene's substeps) on `threads` threads.
 BenchRow bench_scene(const Scene& scene, std::int64_t frames, unsigned threads);
+/// The same frames in Box2D 2.4.1 (one thread; scene.box2d's steps and iterations).
+BenchRow bench_box2d(const Scene& scene, std::int64_t frames);
 
 inline constexpr const char* kBenchHeader =
     "scene,particles,threads,frames,ms_per_frame,particle_substeps_per_s,mean_overlap,max_overlap,kinetic_energy";
 std::string bench_csv_row(const BenchRow& row);
+/// With --box2d the CSV gains a first column, `engine`.
+inline constexpr const char* kBenchEngineHeader = "engine,scene,particles,threads,frames,ms_per_frame,particle_"
+                                                  "substeps_per_s,mean_overlap,max_overlap,kinetic_energy";
 
 } // namespace vbx

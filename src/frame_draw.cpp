@@ -68,22 +68,25 @@ double speed_scale(const Scene& s) {
 }
 
 FrameDraw frame_for_world(const Scene& s, World& w, double pixel) {
+    const bool speed = s.render && s.render->color == ColorMode::speed;
+    return frame_for_state(s, w.positions(), speed ? w.velocities() : std::span<const double>{}, pixel);
+}
+
+FrameDraw frame_for_state(const Scene& s, std::span<const double> x, std::span<const double> v, double pixel) {
     FrameDraw f;
-    const auto x = w.positions();
     auto at = [&](std::size_t i) { return Vec2{x[2 * i], x[2 * i + 1]}; };
     const ColorMode mode = s.render ? s.render->color : ColorMode::particle;
-    std::span<const double> v;
-    if (mode == ColorMode::speed) v = w.velocities();
     const double vmax = speed_scale(s);
+    const std::size_t n = x.size() / 2;
     for (const Spring& sp : s.forces.springs) f.lines.push_back(line(at(sp.a), at(sp.b), kSpring));
     for (const AnchorSpring& a : s.forces.anchors) f.lines.push_back(line(a.anchor, at(a.particle), kSpring));
-    f.circles.reserve(w.size() + s.forces.anchors.size());
-    for (std::size_t i = 0; i < w.size(); ++i) {
+    f.circles.reserve(n + s.forces.anchors.size());
+    for (std::size_t i = 0; i < n; ++i) {
         const ParticleDef& p = s.particles[i];
         Rgba c;
         if (p.fixed)
             c = kStatic;
-        else if (mode == ColorMode::speed)
+        else if (mode == ColorMode::speed && !v.empty())
             c = speed_colour(std::hypot(v[2 * i], v[2 * i + 1]) / vmax);
         else if (mode == ColorMode::group)
             c = hue(0.08 + kGolden * p.group);

@@ -32,6 +32,13 @@ struct RenderDef {
     ColorMode color = ColorMode::particle;
 };
 
+/// How the Box2D reference runs this scene (`verletbox compare`, `bench --box2d`).
+struct Box2dDef {
+    int velocity_iterations = 8;
+    int position_iterations = 3;
+    int substeps = 1; // Box2D steps per frame (Box2D is tuned for 60 Hz steps)
+};
+
 /// Where `run` writes when no flag says otherwise; paths relative to the current directory.
 struct OutputDef {
     std::string state_csv;    // empty: none
@@ -51,6 +58,7 @@ struct Scene {
     std::optional<CollisionDef> collisions;
     std::optional<RenderDef> render;
     OutputDef output;
+    Box2dDef box2d;
 
     /// Number of steps the duration needs, rounded to the nearest whole step.
     std::int64_t steps() const;

@@ -305,6 +305,15 @@ void read_collisions(Fields& top, Scene& s) {
     s.collisions = c;
 }
 
+void read_box2d(Fields& top, Scene& s) {
+    auto f = top.table("box2d");
+    if (!f) return;
+    s.box2d.velocity_iterations = static_cast<int>(f->integer("velocity_iterations", 8, 1, 1000));
+    s.box2d.position_iterations = static_cast<int>(f->integer("position_iterations", 3, 1, 1000));
+    s.box2d.substeps = static_cast<int>(f->integer("substeps", 1, 1, 1000));
+    f->finish();
+}
+
 void read_output(Fields& top, Scene& s) {
     auto f = top.table("output");
     if (!f) return;
@@ -332,6 +341,7 @@ Scene read_scene(const toml::table& root, const std::string& name) {
     read_collisions(top, s);
     read_render(top, s);
     read_output(top, s);
+    read_box2d(top, s);
     if (s.particles.empty() && !s.pendulum) top.fail_table("the scene declares no [[particles]] and no [pendulum]");
     check_integrator_fits_forces(top, s);
     top.finish();

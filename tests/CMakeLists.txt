@@ -11,6 +11,7 @@ set(VERLETBOX_TESTS
   test_relax
   test_collisions
   test_render
+  test_box2d
 )
 
 foreach(name IN LISTS VERLETBOX_TESTS)

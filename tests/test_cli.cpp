@@ -240,6 +240,37 @@ TEST_F(Cli, VideoNeedsFfmpeg) {
     }
 }
 
+// compare prints the table and writes side-by-side frames three panels wide; a scene Box2D
+// cannot represent is refused with the reason and exit 2.
+TEST_F(Cli, CompareTableFramesAndRefusal) {
+    const fs::path out = dir_ / "cmp";
+    const Result r = run("compare " + vbx::test::scene_path("drop.toml") + " --frames 10 --out " + out.string() +
+                         " --json " + (dir_ / "cmp.json").string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("| | verletbox | Box2D 2.4.1 |"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("b2_linearSlop"), std::string::npos);
+    EXPECT_NE(read(dir_ / "cmp.json").find("\"box2d\": {"), std::string::npos);
+    ASSERT_EQ(files(out).size(), 11u);
+    std::vector<std::uint8_t> rgba;
+    int w = 0, h = 0;
+    std::string error;
+    ASSERT_TRUE(vbx::read_png((out / "frame_000010.png").string(), rgba, w, h, error)) << error;
+    EXPECT_EQ(w, 3 * 800);
+    const Result refused = run("compare " + vbx::test::scene_path("pendulum_90.toml"));
+    EXPECT_EQ(refused.code, 2);
+    EXPECT_NE(refused.out.find("not comparable with Box2D: a pendulum scene"), std::string::npos) << refused.out;
+}
+
+TEST_F(Cli, BenchWithBox2dHasEngineColumnAndRatio) {
+    const Result r = run("bench " + vbx::test::scene_path("galton.toml") + " --frames 3 --threads 1 --box2d");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(r.out.rfind("engine,scene,particles,threads,frames,", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find("\nverletbox,"), std::string::npos);
+    EXPECT_NE(r.out.find("\nbox2d,"), std::string::npos);
+    EXPECT_NE(r.out.find("\nratio: verletbox "), std::string::npos) << r.out;
+    EXPECT_EQ(run("bench " + vbx::test::scene_path("spring.toml") + " --box2d").code, 2);
+}
+
 TEST_F(Cli, UsageErrorsExitTwo) {
     EXPECT_EQ(run("").code, 2);
     EXPECT_EQ(run("run").code, 2);

@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev                     # off-screen OpenGL (Mesa llvmpipe)
   libstb-dev                         # PNG encode/decode
   zlib1g-dev                         # the PNG encoder's deflate
+  libbox2d-dev                       # the Box2D 2.4.1 reference
 )
 
 missing=()

@@ -17,6 +17,8 @@
 #include "advisories.h"
 #include "atomic_file.h"
 #include "bench.h"
+#include "box2d_reference.h"
+#include "compare.h"
 #include "errors.h"
 #include "frame_output.h"
 #include "scene_load.h"
@@ -61,6 +63,7 @@ struct BenchArgs {
     std::int64_t frames = 60;
     std::vector<unsigned> threads; // empty: all hardware threads
     int repeat = 1;
+    bool box2d = false;
 };
 
 int bench(const BenchArgs& args) {
@@ -71,13 +74,30 @@ int bench(const BenchArgs& args) {
     }
     std::vector<unsigned> counts = args.threads;
     if (counts.empty()) counts.push_back(vbx::ThreadPool::hardware_threads());
-    fmt::print("{}\n", vbx::kBenchHeader);
+    if (args.box2d) {
+        if (const std::string why = vbx::box2d_unsupported(scene); !why.empty()) {
+            fmt::print(stderr, "{}: not comparable with Box2D: {}\n", args.scene, why);
+            return kExitScene;
+        }
+    }
+    fmt::print("{}\n", args.box2d ? vbx::kBenchEngineHeader : vbx::kBenchHeader);
     std::fflush(stdout);
+    double vb_ms = 0.0, b2_ms = 0.0;
     for (int r = 0; r < args.repeat; ++r)
         for (unsigned t : counts) {
-            fmt::print("{}\n", vbx::bench_csv_row(vbx::bench_scene(scene, args.frames, thread_count(t))));
+            const vbx::BenchRow v = vbx::bench_scene(scene, args.frames, thread_count(t));
+            fmt::print("{}{}\n", args.box2d ? "verletbox," : "", vbx::bench_csv_row(v));
             std::fflush(stdout);
+            if (!args.box2d) continue;
+            const vbx::BenchRow b = vbx::bench_box2d(scene, args.frames);
+            fmt::print("box2d,{}\n", vbx::bench_csv_row(b));
+            std::fflush(stdout);
+            vb_ms = v.ms_per_frame; // the last pair, measured side by side
+            b2_ms = b.ms_per_frame;
         }
+    if (args.box2d)
+        fmt::print("ratio: verletbox {:.1f}x faster than box2d ({:.3f} vs {:.3f} ms per frame, last pair)\n",
+                   b2_ms / vb_ms, vb_ms, b2_ms);
     return 0;
 }
 
@@ -174,6 +194,18 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1u, 256u));
     bench_cmd->add_option("--repeat", bench_args.repeat, "Runs of each thread count (default 1)")
         ->check(CLI::Range(1, 1000));
+    bench_cmd->add_flag("--box2d", bench_args.box2d, "Time Box2D 2.4.1 on the same scene after each run");
+
+    std::string compare_scene, compare_out, compare_json;
+    std::int64_t compare_frames = 0;
+    unsigned compare_threads = 0;
+    auto* compare_cmd = app.add_subcommand("compare", "Run the scene in verletbox and in Box2D 2.4.1 and compare");
+    compare_cmd->add_option("scene", compare_scene, "Scene file (TOML)")->required();
+    compare_cmd->add_option("--out", compare_out, "Side-by-side frames: verletbox | Box2D | difference");
+    compare_cmd->add_option("--json", compare_json, "Write the comparison as JSON");
+    compare_cmd->add_option("--frames", compare_frames, "Frames to run (default: the scene's duration)")
+        ->check(CLI::Range(1, 10000000));
+    compare_cmd->add_option("--threads", compare_threads, "verletbox's threads (default: all)");
 
     try {
         app.parse(argc, argv);
@@ -188,6 +220,25 @@ int main(int argc, char** argv) {
         if (*check_cmd) return check(check_path);
         if (*run_cmd) return run(run_args);
         if (*bench_cmd) return bench(bench_args);
+        if (*compare_cmd) {
+            const vbx::Scene scene = vbx::load_scene_file(compare_scene);
+            if (const std::string why = vbx::box2d_unsupported(scene); !why.empty()) {
+                fmt::print(stderr, "{}: not comparable with Box2D: {}\n", compare_scene, why);
+                return kExitScene;
+            }
+            vbx::CompareOptions options;
+            options.frames = compare_frames;
+            options.out_dir = compare_out;
+            options.threads = thread_count(compare_threads);
+            const vbx::CompareResult result = vbx::compare_scene(scene, options);
+            fmt::print("{}", vbx::compare_table(scene, result));
+            if (!compare_json.empty()) {
+                vbx::AtomicFile out(compare_json);
+                out.stream() << vbx::compare_json(scene, result);
+                out.commit();
+            }
+            return 0;
+        }
         if (*frame_cmd) {
             vbx::render_frame_at(vbx::load_scene_file(frame_scene), frame_time, frame_out,
                                  vbx::ThreadPool::hardware_threads());

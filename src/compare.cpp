@@ -1,0 +1,208 @@
+#include "compare.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "box2d_reference.h"
+#include "frame_draw.h"
+#include "frame_output.h"
+#include "render_gl.h"
+#include "world.h"
+
+namespace vbx {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Circles closer to a wall than this count as touching it: Box2D keeps them 0.01 m off the
+// edge (its skin) less up to 0.005 m (its slop); verletbox puts them exactly on it.
+constexpr double kWallTouch = 0.02;    // m
+constexpr double kSettledSpeed = 0.01; // m/s, rms
+
+struct Tracker {
+    EngineStats stats;
+    bool contact = false;
+    double last_moving = 0.0;
+    bool ever_moving = false;
+
+    void observe(const Scene& s, double t, std::span<const double> x, std::span<const double> v,
+                 const OverlapStats& o) {
+        if (stats.first_contact < 0.0) {
+            bool touch = o.contacts > 0;
+            for (std::size_t i = 0; !touch && i < s.particles.size(); ++i) {
+                const ParticleDef& p = s.particles[i];
+                if (p.fixed) continue;
+                touch = x[2 * i] - p.radius < kWallTouch || s.width - x[2 * i] - p.radius < kWallTouch ||
+                        x[2 * i + 1] - p.radius < kWallTouch || s.height - x[2 * i + 1] - p.radius < kWallTouch;
+            }
+            if (touch) stats.first_contact = t;
+        }
+        double sum = 0.0;
+        std::size_t moving = 0;
+        for (std::size_t i = 0; i < s.particles.size(); ++i) {
+            if (s.particles[i].fixed) continue;
+            sum += v[2 * i] * v[2 * i] + v[2 * i + 1] * v[2 * i + 1];
+            ++moving;
+        }
+        if (moving > 0 && std::sqrt(sum / static_cast<double>(moving)) >= kSettledSpeed) {
+            last_moving = t;
+            ever_moving = true;
+        }
+    }
+
+    void finish(const Scene& s, double frame, double end, std::span<const double> x, double kinetic,
+                const OverlapStats& o) {
+        stats.overlaps = o;
+        double y = 0.0;
+        std::size_t moving = 0;
+        for (std::size_t i = 0; i < s.particles.size(); ++i)
+            if (!s.particles[i].fixed) {
+                y += x[2 * i + 1];
+                ++moving;
+            }
+        stats.com_height = moving ? y / static_cast<double>(moving) : 0.0;
+        stats.kinetic_per_circle = moving ? kinetic / static_cast<double>(moving) : 0.0;
+        // Still moving on the last frame: not settled within the run.
+        stats.settle_time = !ever_moving ? 0.0 : last_moving >= end - 0.5 * frame ? -1.0 : last_moving + frame;
+    }
+};
+
+// [verletbox | Box2D | 4 × |difference|], each panel width × height.
+std::vector<std::uint8_t> side_by_side(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
+                                       int width, int height) {
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(3 * width) * height * 4);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const std::size_t src = 4 * (static_cast<std::size_t>(y) * width + x);
+            const std::size_t row = static_cast<std::size_t>(y) * 3 * width;
+            for (int c = 0; c < 4; ++c) {
+                out[4 * (row + x) + c] = a[src + c];
+                out[4 * (row + width + x) + c] = b[src + c];
+                const int d = std::abs(static_cast<int>(a[src + c]) - static_cast<int>(b[src + c]));
+                out[4 * (row + 2 * width + x) + c] = c == 3 ? 255 : static_cast<std::uint8_t>(std::min(255, 4 * d));
+            }
+        }
+    return out;
+}
+
+} // namespace
+
+CompareResult compare_scene(const Scene& s, const CompareOptions& o) {
+    if (const std::string why = box2d_unsupported(s); !why.empty())
+        throw std::invalid_argument(s.source + ": not comparable with Box2D: " + why);
+    CompareResult r;
+    r.frame_interval = s.frame_interval();
+    r.frames = o.frames > 0 ? o.frames : std::max<std::int64_t>(1, std::llround(s.duration / s.frame_interval()));
+    World vb(s, o.threads);
+    Box2dWorld b2(s);
+
+    std::unique_ptr<Renderer> renderer;
+    std::unique_ptr<FrameWriter> writer;
+    const RenderDef rd = s.render.value_or(RenderDef{});
+    if (!o.out_dir.empty()) {
+        renderer = std::make_unique<Renderer>(rd.width, rd.height, s.width, s.height, rd.background);
+        writer = std::make_unique<FrameWriter>(o.out_dir, 3 * rd.width, rd.height, 2);
+    }
+    const bool speed = s.render && s.render->color == ColorMode::speed;
+    auto render = [&](std::int64_t frame) {
+        if (!renderer) return;
+        std::vector<std::uint8_t> a, b;
+        renderer->draw(frame_for_world(s, vb, 1.0 / renderer->scale()));
+        renderer->read_rgba(a);
+        renderer->draw(frame_for_state(s, b2.positions(), speed ? b2.velocities() : std::span<const double>{},
+                                       1.0 / renderer->scale()));
+        renderer->read_rgba(b);
+        writer->submit(frame, side_by_side(a, b, rd.width, rd.height));
+    };
+
+    Tracker tv, tb;
+    const std::size_t n = s.particles.size();
+    render(0);
+    for (std::int64_t f = 1; f <= r.frames; ++f) {
+        auto t0 = Clock::now();
+        for (int k = 0; k < s.substeps; ++k) vb.step();
+        auto t1 = Clock::now();
+        b2.step_frame();
+        auto t2 = Clock::now();
+        tv.stats.wall_seconds += std::chrono::duration<double>(t1 - t0).count();
+        tb.stats.wall_seconds += std::chrono::duration<double>(t2 - t1).count();
+        const double t = static_cast<double>(f) * r.frame_interval;
+        const auto xv = vb.positions(), xb = b2.positions();
+        for (std::size_t i = 0; i < n; ++i)
+            r.max_position_error =
+                std::max(r.max_position_error, std::hypot(xv[2 * i] - xb[2 * i], xv[2 * i + 1] - xb[2 * i + 1]));
+        tv.observe(s, t, xv, vb.velocities(), vb.overlap_stats());
+        tb.observe(s, t, xb, b2.velocities(), b2.overlap_stats());
+        render(f);
+    }
+    if (writer) writer->finish();
+    const auto xv = vb.positions(), xb = b2.positions();
+    const double end = static_cast<double>(r.frames) * r.frame_interval;
+    tv.finish(s, r.frame_interval, end, xv, vb.kinetic_energy(), vb.overlap_stats());
+    tb.finish(s, r.frame_interval, end, xb, b2.kinetic_energy(), b2.overlap_stats());
+    r.verletbox = tv.stats;
+    r.box2d = tb.stats;
+    for (std::size_t i = 0; i < n; ++i) {
+        r.final_error.push_back(std::hypot(xv[2 * i] - xb[2 * i], xv[2 * i + 1] - xb[2 * i + 1]));
+        r.final_y_verletbox.push_back(xv[2 * i + 1]);
+        r.final_y_box2d.push_back(xb[2 * i + 1]);
+    }
+    return r;
+}
+
+std::string compare_table(const Scene& s, const CompareResult& r) {
+    const EngineStats &v = r.verletbox, &b = r.box2d;
+    const Box2dLimits lim = box2d_limits();
+    auto t = [](double x) { return x < 0.0 ? std::string("not within the run") : fmt::format("{:.3f} s", x); };
+    std::string out = fmt::format("{}: {} frames of {:.4g} s; verletbox {} substeps x {} pass(es), Box2D {} step(s) "
+                                  "per frame at {}/{} iterations\n\n",
+                                  s.source, r.frames, r.frame_interval, s.substeps, s.collisions->passes,
+                                  s.box2d.substeps, s.box2d.velocity_iterations, s.box2d.position_iterations);
+    out += "| | verletbox | Box2D 2.4.1 |\n|---|---|---|\n";
+    out += fmt::format("| wall time (stepping) | {:.3f} s | {:.3f} s |\n", v.wall_seconds, b.wall_seconds);
+    const double frames = static_cast<double>(r.frames);
+    out += fmt::format("| ms per frame | {:.3f} | {:.3f} |\n", 1e3 * v.wall_seconds / frames,
+                       1e3 * b.wall_seconds / frames);
+    out += fmt::format("| mean overlap | {:.3g} m ({:.3g} r) | {:.3g} m ({:.3g} r) |\n", v.overlaps.mean_overlap,
+                       v.overlaps.mean_overlap_fraction, b.overlaps.mean_overlap, b.overlaps.mean_overlap_fraction);
+    out += fmt::format("| max overlap | {:.3g} m ({:.3g} r) | {:.3g} m ({:.3g} r) |\n", v.overlaps.max_overlap,
+                       v.overlaps.max_overlap_fraction, b.overlaps.max_overlap, b.overlaps.max_overlap_fraction);
+    out += fmt::format("| contacts | {} | {} |\n", v.overlaps.contacts, b.overlaps.contacts);
+    out += fmt::format("| kinetic energy per circle | {:.3g} J | {:.3g} J |\n", v.kinetic_per_circle,
+                       b.kinetic_per_circle);
+    out += fmt::format("| centre-of-mass height | {:.4f} m | {:.4f} m |\n", v.com_height, b.com_height);
+    out += fmt::format("| first contact | {} | {} |\n", t(v.first_contact), t(b.first_contact));
+    out += fmt::format("| settled (rms speed < 1 cm/s from then on) | {} | {} |\n", t(v.settle_time), t(b.settle_time));
+    if (s.particles.size() <= 10)
+        for (std::size_t i = 0; i < s.particles.size(); ++i)
+            out += fmt::format("| circle {}: final y; distance between the engines | {:.4f} m | {:.4f} m; {:.4f} m |\n",
+                               i, r.final_y_verletbox[i], r.final_y_box2d[i], r.final_error[i]);
+    out += fmt::format("| largest distance between the engines, any frame, any circle | {:.4f} m | |\n",
+                       r.max_position_error);
+    out += fmt::format("\nBox2D's limits behind differences: it leaves up to b2_linearSlop = {:.3g} m of overlap at "
+                       "rest, keeps circles {:.3g} m off its edges (b2_polygonRadius), and moves a body at most "
+                       "b2_maxTranslation = {:.3g} m per step; verletbox's relaxation has no slop or skin and damps "
+                       "contacts totally where Box2D's restitution is 0.\n",
+                       lim.linear_slop, lim.edge_skin, lim.max_translation);
+    return out;
+}
+
+std::string compare_json(const Scene& s, const CompareResult& r) {
+    auto side = [](const EngineStats& e) {
+        return fmt::format("{{\"wall_time_s\": {}, \"mean_overlap\": {}, \"max_overlap\": {}, \"contacts\": {}, "
+                           "\"kinetic_energy_per_circle\": {}, \"com_height\": {}, \"first_contact_s\": {}, "
+                           "\"settle_time_s\": {}}}",
+                           e.wall_seconds, e.overlaps.mean_overlap, e.overlaps.max_overlap, e.overlaps.contacts,
+                           e.kinetic_per_circle, e.com_height, e.first_contact, e.settle_time);
+    };
+    return fmt::format("{{\n  \"scene\": \"{}\",\n  \"frames\": {},\n  \"verletbox\": {},\n  \"box2d\": {},\n"
+                       "  \"max_position_error\": {},\n  \"final_error\": [{}]\n}}\n",
+                       s.source, r.frames, side(r.verletbox), side(r.box2d), r.max_position_error,
+                       fmt::join(r.final_error, ", "));
+}
+
+} // namespace vbx

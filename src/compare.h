@@ -1,0 +1,45 @@
+#pragma once
+// verletbox against Box2D on the same scene: per-frame and final differences for simple scenes,
+// statistics for piles, wall time of each side, and side-by-side frames.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "relax.h"
+#include "scene.h"
+
+namespace vbx {
+
+struct CompareOptions {
+    std::int64_t frames = 0; // 0: the scene's duration
+    std::string out_dir;     // side-by-side frames (verletbox | Box2D | difference)
+    unsigned threads = 1;    // verletbox's threads
+};
+
+/// One engine's side of the comparison.
+struct EngineStats {
+    double wall_seconds = 0.0;       // stepping only
+    OverlapStats overlaps;           // at the end
+    double kinetic_per_circle = 0.0; // J, at the end
+    double com_height = 0.0;         // mean y of the moving circles at the end, m
+    double first_contact = -1.0;     // s: first frame with a contact (pair or wall); -1: none
+    double settle_time = -1.0;       // s: from here on the rms speed stays below 1 cm/s; -1: not in the run
+};
+
+struct CompareResult {
+    std::int64_t frames = 0;
+    double frame_interval = 0.0;
+    EngineStats verletbox, box2d;
+    double max_position_error = 0.0; // max over frames and circles of ‖x_verletbox - x_box2d‖, m
+    std::vector<double> final_error; // per circle at the end, m
+    std::vector<double> final_y_verletbox, final_y_box2d; // per circle (simple scenes), m
+};
+
+/// Throws std::invalid_argument when Box2D cannot run the scene (the message says why).
+CompareResult compare_scene(const Scene& scene, const CompareOptions& options);
+
+/// The comparison as a Markdown table, with the Box2D limits that explain differences.
+std::string compare_table(const Scene& scene, const CompareResult& result);
+std::string compare_json(const Scene& scene, const CompareResult& result);
+
+} // namespace vbx

@@ -1,0 +1,132 @@
+// verletbox against Box2D 2.4.1 on the same scenes. Tolerances come from the methods: Box2D
+// keeps circles b2_polygonRadius = 0.01 m off its edges and leaves up to b2_linearSlop =
+// 0.005 m of overlap at rest; verletbox's relaxation has neither. Both are totally inelastic
+// here (restitution 0; relaxation moves positions only).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "box2d_reference.h"
+#include "compare.h"
+#include "scene_load.h"
+#include "test_support.h"
+
+namespace vbx {
+namespace {
+
+Scene shipped(const char* name) { return load_scene_file(test::scene_path(name)); }
+
+constexpr double kSkin = 0.01, kSlop = 0.005, kFrame = 1.0 / 60.0;
+
+TEST(Box2d, LimitsAreBox2dsOwn) {
+    const Box2dLimits l = box2d_limits();
+    EXPECT_NEAR(l.linear_slop, kSlop, 1e-9);
+    EXPECT_NEAR(l.edge_skin, kSkin, 1e-9);
+    EXPECT_NEAR(l.max_translation, 2.0, 1e-9);
+}
+
+// drop.toml: both land when free fall says and rest on the floor, Box2D on its skin.
+TEST(Box2d, DropAgrees) {
+    const Scene s = shipped("drop.toml");
+    const CompareResult r = compare_scene(s, {});
+    EXPECT_EQ(r.final_y_verletbox[0], 0.5);
+    // Box2D rests between r (all skin eaten by slop) and r + skin.
+    EXPECT_GE(r.final_y_box2d[0], 0.5);
+    EXPECT_LE(r.final_y_box2d[0], 0.5 + kSkin);
+    // Touching within 0.02 m of the floor after falling 4.5 - 0.02 m: t = sqrt(2 · 4.48 / 10).
+    const double t_touch = std::sqrt(2.0 * 4.48 / 10.0);
+    EXPECT_NEAR(r.verletbox.first_contact, t_touch, kFrame);
+    EXPECT_NEAR(r.box2d.first_contact, t_touch, kFrame);
+    EXPECT_LT(r.verletbox.kinetic_per_circle, 1e-12);
+    EXPECT_LT(r.box2d.kinetic_per_circle, 1e-6);
+}
+
+// head_on.toml: both stop (no bounce), touching: Box2D up to its slop deep.
+TEST(Box2d, HeadOnAgrees) {
+    const CompareResult r = compare_scene(shipped("head_on.toml"), {});
+    EXPECT_LT(r.verletbox.kinetic_per_circle, 1e-12);
+    EXPECT_LT(r.box2d.kinetic_per_circle, 1e-6);
+    EXPECT_NEAR(r.verletbox.first_contact, r.box2d.first_contact, kFrame);
+    EXPECT_EQ(r.verletbox.overlaps.max_overlap, 0.0);
+    EXPECT_LE(r.box2d.overlaps.max_overlap, kSlop + 1e-4);
+    for (double e : r.final_error) EXPECT_LE(e, kSlop); // each circle within the slop of the other engine
+}
+
+// wall.toml: thrown against the wall, both end in the same corner, Box2D on its skin.
+TEST(Box2d, WallAgrees) {
+    const CompareResult r = compare_scene(shipped("wall.toml"), {});
+    EXPECT_LE(r.final_error[0], std::sqrt(2.0) * kSkin);
+    EXPECT_NEAR(r.verletbox.first_contact, r.box2d.first_contact, kFrame);
+}
+
+// A 400-circle pile: the two engines pack it alike. Centre-of-mass heights within 2 %,
+// contacts per circle within 15 % (packing); the overlaps are reported side by side.
+TEST(Box2d, SmallPileStatisticsAgree) {
+    const Scene s = load_scene_string(R"(
+[world]
+width = 20.0
+height = 50.0
+[time]
+fps = 60
+duration = 8.0
+[[particles]]
+kind = "grid"
+origin = [0.7, 0.7]
+spacing = [1.2, 1.2]
+count = [16, 25]
+jitter = 0.05
+radius = 0.5
+[forces.gravity]
+g = [0.0, -10.0]
+[collisions]
+)",
+                                      "pile400.toml");
+    CompareOptions o;
+    o.threads = 2;
+    const CompareResult r = compare_scene(s, o);
+    EXPECT_NEAR(r.verletbox.com_height, r.box2d.com_height, 0.02 * r.box2d.com_height);
+    const double cv = static_cast<double>(r.verletbox.overlaps.contacts),
+                 cb = static_cast<double>(r.box2d.overlaps.contacts);
+    EXPECT_NEAR(cv, cb, 0.15 * cb);
+    std::printf("pile400: mean overlap verletbox %.4g m, Box2D %.4g m; max %.4g m vs %.4g m\n",
+                r.verletbox.overlaps.mean_overlap, r.box2d.overlaps.mean_overlap, r.verletbox.overlaps.max_overlap,
+                r.box2d.overlaps.max_overlap);
+}
+
+// Forces besides gravity reach Box2D through verletbox's force code: viscosity f = -c v slows a
+// circle as e^{-ct/m} in both (Box2D's semi-implicit Euler at 60 Hz: error ~ (c/m) h / 2 = 0.4 %).
+TEST(Box2d, ViscosityAppliedToBodies) {
+    const Scene s = load_scene_string(R"(
+[world]
+width = 40.0
+height = 10.0
+[time]
+fps = 60
+duration = 2.0
+[integrator]
+method = "verlet-pc"
+[[particles]]
+pos = [2.0, 5.0]
+vel = [10.0, 0.0]
+mass = 2.0
+radius = 0.5
+[forces.viscosity]
+c = 1.0
+[collisions]
+)",
+                                      "visc.toml");
+    Box2dWorld b2(s);
+    for (int f = 0; f < 120; ++f) b2.step_frame();
+    EXPECT_NEAR(b2.velocities()[0], 10.0 * std::exp(-0.5 * 2.0), 0.01 * 10.0 * std::exp(-1.0));
+}
+
+TEST(Box2d, RefusesScenesItCannotRepresent) {
+    const Scene pendulum = shipped("pendulum_90.toml");
+    EXPECT_NE(box2d_unsupported(pendulum).find("1-DOF angle system"), std::string::npos);
+    EXPECT_THROW(compare_scene(pendulum, {}), std::invalid_argument);
+    EXPECT_NE(box2d_unsupported(shipped("spring.toml")).find("no [collisions]"), std::string::npos);
+}
+
+} // namespace
+} // namespace vbx
