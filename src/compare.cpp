@@ -132,9 +132,11 @@ CompareResult compare_scene(const Scene& s, const CompareOptions& o) {
         tb.stats.wall_seconds += std::chrono::duration<double>(t2 - t1).count();
         const double t = static_cast<double>(f) * r.frame_interval;
         const auto xv = vb.positions(), xb = b2.positions();
+        double frame_max = 0.0;
         for (std::size_t i = 0; i < n; ++i)
-            r.max_position_error =
-                std::max(r.max_position_error, std::hypot(xv[2 * i] - xb[2 * i], xv[2 * i + 1] - xb[2 * i + 1]));
+            frame_max = std::max(frame_max, std::hypot(xv[2 * i] - xb[2 * i], xv[2 * i + 1] - xb[2 * i + 1]));
+        r.frame_error.push_back(frame_max);
+        r.max_position_error = std::max(r.max_position_error, frame_max);
         tv.observe(s, t, xv, vb.velocities(), vb.overlap_stats());
         tb.observe(s, t, xb, b2.velocities(), b2.overlap_stats());
         render(f);
@@ -200,9 +202,9 @@ std::string compare_json(const Scene& s, const CompareResult& r) {
                            e.kinetic_per_circle, e.com_height, e.first_contact, e.settle_time);
     };
     return fmt::format("{{\n  \"scene\": \"{}\",\n  \"frames\": {},\n  \"verletbox\": {},\n  \"box2d\": {},\n"
-                       "  \"max_position_error\": {},\n  \"final_error\": [{}]\n}}\n",
+                       "  \"max_position_error\": {},\n  \"final_error\": [{}],\n  \"frame_error\": [{}]\n}}\n",
                        s.source, r.frames, side(r.verletbox), side(r.box2d), r.max_position_error,
-                       fmt::join(r.final_error, ", "));
+                       fmt::join(r.final_error, ", "), fmt::join(r.frame_error, ", "));
 }
 
 } // namespace vbx

@@ -31,6 +31,7 @@ struct CompareResult {
     double frame_interval = 0.0;
     EngineStats verletbox, box2d;
     double max_position_error = 0.0; // max over frames and circles of ‖x_verletbox - x_box2d‖, m
+    std::vector<double> frame_error; // per frame: max over circles of that distance, m
     std::vector<double> final_error; // per circle at the end, m
     std::vector<double> final_y_verletbox, final_y_box2d; // per circle (simple scenes), m
 };
