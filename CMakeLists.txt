@@ -50,6 +50,7 @@ add_library(verletbox_lib STATIC
   src/frame_output.cpp
   src/gl_osmesa.cpp
   src/grid.cpp
+  src/image_diff.cpp
   src/integrators.cpp
   src/pendulum.cpp
   src/png_io.cpp

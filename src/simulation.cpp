@@ -251,7 +251,7 @@ RunSummary run_pendulum(const Scene& s, const RunOptions& o) {
 
 } // namespace
 
-void render_frame_at(const Scene& s, double t, const std::string& png_path, unsigned threads) {
+std::vector<std::uint8_t> render_at(const Scene& s, double t, unsigned threads) {
     const std::int64_t steps = std::llround(t / s.h);
     const RenderDef rd = s.render.value_or(RenderDef{});
     Renderer renderer(rd.width, rd.height, s.width, s.height, rd.background);
@@ -270,6 +270,12 @@ void render_frame_at(const Scene& s, double t, const std::string& png_path, unsi
         renderer.draw(frame_for_world(s, world, 1.0 / renderer.scale()));
     }
     renderer.read_rgba(rgba);
+    return rgba;
+}
+
+void render_frame_at(const Scene& s, double t, const std::string& png_path, unsigned threads) {
+    const RenderDef rd = s.render.value_or(RenderDef{});
+    const std::vector<std::uint8_t> rgba = render_at(s, t, threads);
     write_file_atomic(png_path, encode_png(rgba.data(), rd.width, rd.height));
 }
 

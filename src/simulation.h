@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "relax.h"
 #include "scene.h"
@@ -57,7 +58,10 @@ struct RunSummary {
 /// std::runtime_error on I/O or GL failure.
 RunSummary run_scene(const Scene& scene, const RunOptions& options);
 
-/// Run the scene to time t (rounded to a whole step) and write that one frame to `png_path`.
+/// Run the scene to time t (rounded to a whole step) and render that frame: RGBA8, top row
+/// first, at the scene's [render] size.
+std::vector<std::uint8_t> render_at(const Scene& scene, double t, unsigned threads = 1);
+/// render_at, encoded and written to `png_path` (atomically).
 void render_frame_at(const Scene& scene, double t, const std::string& png_path, unsigned threads = 1);
 
 /// The summary as one JSON object (non-finite numbers as null).

@@ -12,6 +12,8 @@ set(VERLETBOX_TESTS
   test_collisions
   test_render
   test_box2d
+  test_image_diff
+  test_golden
 )
 
 foreach(name IN LISTS VERLETBOX_TESTS)
@@ -19,7 +21,9 @@ foreach(name IN LISTS VERLETBOX_TESTS)
   target_link_libraries(${name} PRIVATE verletbox_lib verletbox_flags GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     VERLETBOX_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
-    VERLETBOX_EXE="$<TARGET_FILE:verletbox>")
+    VERLETBOX_EXE="$<TARGET_FILE:verletbox>"
+    VERLETBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VERLETBOX_GOLDEN_OUT="${CMAKE_CURRENT_BINARY_DIR}/golden_out")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
 add_dependencies(test_cli verletbox)

@@ -271,6 +271,29 @@ TEST_F(Cli, BenchWithBox2dHasEngineColumnAndRatio) {
     EXPECT_EQ(run("bench " + vbx::test::scene_path("spring.toml") + " --box2d").code, 2);
 }
 
+// diff: exit 0 when the counted pixels match (or within an allowance), 1 when they differ, 2 on
+// an error, naming both sizes when they differ; --json has the documented keys.
+TEST_F(Cli, DiffExitCodesJsonAndDiffImage) {
+    const std::string scene = vbx::test::scene_path("drop.toml");
+    const std::string a = (dir_ / "a.png").string(), b = (dir_ / "b.png").string(), small = (dir_ / "s.png").string();
+    ASSERT_EQ(run("frame " + scene + " --time 0.5 --width 100 --height 200 --out " + a).code, 0);
+    ASSERT_EQ(run("frame " + scene + " --time 0.6 --width 100 --height 200 --out " + b).code, 0);
+    ASSERT_EQ(run("frame " + scene + " --time 0.5 --width 50 --height 100 --out " + small).code, 0);
+    EXPECT_EQ(run("diff " + a + " " + a).code, 0);
+    const Result differ = run("diff " + a + " " + b + " --json --diff-out " + (dir_ / "d.png").string());
+    EXPECT_EQ(differ.code, 1) << differ.out;
+    for (const char* key : {"\"mismatched\"", "\"ratio\"", "\"max_channel_delta\"", "\"psnr\""})
+        EXPECT_NE(differ.out.find(key), std::string::npos) << key << " in " << differ.out;
+    EXPECT_TRUE(fs::exists(dir_ / "d.png"));
+    EXPECT_EQ(run("diff " + a + " " + b + " --max-diff-pixels 100000").code, 0);
+    EXPECT_EQ(run("diff " + a + " " + b + " --max-diff-ratio 0.5").code, 0);
+    const Result sizes = run("diff " + a + " " + small);
+    EXPECT_EQ(sizes.code, 2);
+    EXPECT_NE(sizes.out.find("is 100x200"), std::string::npos) << sizes.out;
+    EXPECT_NE(sizes.out.find("is 50x100"), std::string::npos) << sizes.out;
+    EXPECT_EQ(run("diff " + a + " /nonexistent.png").code, 2);
+}
+
 TEST_F(Cli, UsageErrorsExitTwo) {
     EXPECT_EQ(run("").code, 2);
     EXPECT_EQ(run("run").code, 2);

@@ -21,6 +21,8 @@
 #include "compare.h"
 #include "errors.h"
 #include "frame_output.h"
+#include "image_diff.h"
+#include "png_io.h"
 #include "scene_load.h"
 #include "simulation.h"
 #include "thread_pool.h"
@@ -57,6 +59,63 @@ struct RunArgs {
 };
 
 unsigned thread_count(unsigned asked) { return asked == 0 ? vbx::ThreadPool::hardware_threads() : asked; }
+
+struct DiffArgs {
+    std::string a, b, mask, diff_out;
+    double threshold = 0.1;
+    bool include_aa = false, json = false;
+    std::int64_t max_pixels = 0;
+    double max_ratio = 0.0;
+};
+
+// Exit codes of `diff`: 0 within the allowance, 1 the images differ, 2 an error.
+int diff(const DiffArgs& args) {
+    auto load = [](const std::string& path, vbx::Rgba8Image& img) {
+        std::string error;
+        if (!vbx::read_png(path, img.rgba, img.width, img.height, error)) {
+            fmt::print(stderr, "verletbox diff: cannot read {}: {}\n", path, error);
+            return false;
+        }
+        return true;
+    };
+    vbx::Rgba8Image a, b, mask;
+    if (!load(args.a, a) || !load(args.b, b)) return kExitScene;
+    if (a.width != b.width || a.height != b.height) {
+        fmt::print(stderr, "verletbox diff: sizes differ: {} is {}x{}, {} is {}x{}\n", args.a, a.width, a.height,
+                   args.b, b.width, b.height);
+        return kExitScene;
+    }
+    vbx::DiffOptions options;
+    options.threshold = args.threshold;
+    options.include_aa = args.include_aa;
+    if (!args.mask.empty()) {
+        if (!load(args.mask, mask)) return kExitScene;
+        if (mask.width != a.width || mask.height != a.height) {
+            fmt::print(stderr, "verletbox diff: the mask {} is {}x{}, the images are {}x{}\n", args.mask, mask.width,
+                       mask.height, a.width, a.height);
+            return kExitScene;
+        }
+        options.mask = &mask;
+    }
+    vbx::Rgba8Image out;
+    const vbx::DiffResult r = vbx::diff_images(a, b, options, args.diff_out.empty() ? nullptr : &out);
+    if (!args.diff_out.empty())
+        vbx::write_file_atomic(args.diff_out, vbx::encode_png(out.rgba.data(), out.width, out.height));
+    // Either allowance passes; with neither given, only identical (counted) pixels pass.
+    const bool pass = r.mismatched <= args.max_pixels || r.ratio <= args.max_ratio;
+    auto psnr = [&] { return std::isfinite(r.psnr) ? fmt::format("{:.2f}", r.psnr) : std::string("inf"); };
+    if (args.json)
+        fmt::print("{{\"mismatched\": {}, \"ratio\": {}, \"max_channel_delta\": {}, \"psnr\": {}, "
+                   "\"antialiased\": {}, \"ignored\": {}, \"width\": {}, \"height\": {}}}\n",
+                   r.mismatched, r.ratio, r.max_channel_delta, std::isfinite(r.psnr) ? psnr() : "null", r.antialiased,
+                   r.ignored, a.width, a.height);
+    else
+        fmt::print(
+            "mismatched {} of {} pixels ({:.4g} %), anti-aliased {}, ignored {}, max channel delta {}, PSNR {} dB\n",
+            r.mismatched, static_cast<std::int64_t>(a.width) * a.height - r.ignored, 100.0 * r.ratio, r.antialiased,
+            r.ignored, r.max_channel_delta, psnr());
+    return pass ? 0 : 1;
+}
 
 struct BenchArgs {
     std::string scene;
@@ -178,12 +237,33 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1u, 256u));
     run_cmd->add_flag("--quiet,-q", run_args.quiet, "No progress line and no closing summary line");
 
+    DiffArgs diff_args;
+    auto* diff_cmd =
+        app.add_subcommand("diff", "Compare two PNGs (pixelmatch 7 semantics); exit 0 same, 1 differ, 2 error");
+    diff_cmd->add_option("a", diff_args.a, "First PNG (the reference)")->required();
+    diff_cmd->add_option("b", diff_args.b, "Second PNG")->required();
+    diff_cmd->add_option("--threshold", diff_args.threshold, "YIQ threshold, 0 to 1 (default 0.1)")
+        ->check(CLI::Range(0.0, 1.0));
+    diff_cmd->add_flag("--include-aa", diff_args.include_aa, "Count anti-aliased pixels as differences");
+    diff_cmd->add_option("--mask", diff_args.mask, "PNG of the same size: non-black pixels are ignored");
+    diff_cmd->add_option("--diff-out", diff_args.diff_out, "Write the diff image: red differs, yellow anti-aliasing");
+    diff_cmd->add_flag("--json", diff_args.json, "Print one JSON object");
+    diff_cmd->add_option("--max-diff-pixels", diff_args.max_pixels, "Pass with up to N mismatched pixels")
+        ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
+    diff_cmd->add_option("--max-diff-ratio", diff_args.max_ratio, "Pass with up to this ratio of mismatched pixels")
+        ->check(CLI::Range(0.0, 1.0));
+
     std::string frame_scene, frame_out;
     double frame_time = 0.0;
     auto* frame_cmd = app.add_subcommand("frame", "Render the scene at one time into one PNG");
     frame_cmd->add_option("scene", frame_scene, "Scene file (TOML)")->required();
     frame_cmd->add_option("--time", frame_time, "Time to render, s (default 0)")->check(CLI::Range(0.0, 1e9));
     frame_cmd->add_option("--out", frame_out, "PNG file to write")->required();
+    int frame_width = 0, frame_height = 0;
+    frame_cmd->add_option("--width", frame_width, "Image width, pixels (default: the scene's)")
+        ->check(CLI::Range(16, 16384));
+    frame_cmd->add_option("--height", frame_height, "Image height, pixels (default: the scene's)")
+        ->check(CLI::Range(16, 16384));
 
     BenchArgs bench_args;
     auto* bench_cmd = app.add_subcommand("bench", "Time a scene and print CSV: one row per run");
@@ -220,6 +300,7 @@ int main(int argc, char** argv) {
         if (*check_cmd) return check(check_path);
         if (*run_cmd) return run(run_args);
         if (*bench_cmd) return bench(bench_args);
+        if (*diff_cmd) return diff(diff_args);
         if (*compare_cmd) {
             const vbx::Scene scene = vbx::load_scene_file(compare_scene);
             if (const std::string why = vbx::box2d_unsupported(scene); !why.empty()) {
@@ -240,8 +321,12 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (*frame_cmd) {
-            vbx::render_frame_at(vbx::load_scene_file(frame_scene), frame_time, frame_out,
-                                 vbx::ThreadPool::hardware_threads());
+            vbx::Scene scene = vbx::load_scene_file(frame_scene);
+            vbx::RenderDef render = scene.render.value_or(vbx::RenderDef{});
+            if (frame_width > 0) render.width = frame_width;
+            if (frame_height > 0) render.height = frame_height;
+            scene.render = render;
+            vbx::render_frame_at(scene, frame_time, frame_out, vbx::ThreadPool::hardware_threads());
             return 0;
         }
     } catch (const vbx::SceneError& e) {

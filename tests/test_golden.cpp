@@ -1,0 +1,92 @@
+// Golden images: each frame listed in tests/golden/goldens.txt is rendered and compared with
+// its reference by the image diff. References change only through tools/update-goldens.
+//
+// Tolerance: the diff's default YIQ threshold (0.1, a delta of ~19 on the 0–255 scale) and
+// anti-aliased pixels not counted, with no mismatched pixel allowed. llvmpipe output can
+// differ by 1–3 levels between CPU vendors, far below that threshold; a circle moved by a
+// pixel is far above it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "image_diff.h"
+#include "png_io.h"
+#include "scene_load.h"
+#include "simulation.h"
+
+namespace vbx {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Golden {
+    std::string name, scene;
+    double time;
+    int width, height;
+};
+
+std::ostream& operator<<(std::ostream& os, const Golden& g) { return os << g.name; }
+
+std::vector<Golden> goldens() {
+    std::vector<Golden> out;
+    std::ifstream in(std::string(VERLETBOX_SOURCE_DIR) + "/tests/golden/goldens.txt");
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream fields(line);
+        Golden g;
+        fields >> g.name >> g.scene >> g.time >> g.width >> g.height;
+        out.push_back(g);
+    }
+    return out;
+}
+
+class GoldenFrame : public ::testing::TestWithParam<Golden> {};
+
+TEST_P(GoldenFrame, MatchesReference) {
+    const Golden& g = GetParam();
+    Scene scene = load_scene_file(std::string(VERLETBOX_SOURCE_DIR) + "/" + g.scene);
+    RenderDef render = scene.render.value_or(RenderDef{});
+    render.width = g.width;
+    render.height = g.height;
+    scene.render = render;
+    Rgba8Image actual{g.width, g.height, render_at(scene, g.time, 2)};
+
+    Rgba8Image reference;
+    std::string error;
+    const std::string ref_path = std::string(VERLETBOX_SOURCE_DIR) + "/tests/golden/" + g.name + ".png";
+    ASSERT_TRUE(read_png(ref_path, reference.rgba, reference.width, reference.height, error))
+        << ref_path << ": " << error << " (tools/update-goldens writes it)";
+    ASSERT_EQ(reference.width, g.width);
+    ASSERT_EQ(reference.height, g.height);
+
+    Rgba8Image diff;
+    const DiffResult r = diff_images(reference, actual, DiffOptions{}, &diff);
+    if (r.mismatched > 0) {
+        const fs::path out = fs::path(VERLETBOX_GOLDEN_OUT);
+        fs::create_directories(out);
+        const std::string actual_path = (out / (g.name + ".actual.png")).string();
+        const std::string diff_path = (out / (g.name + ".diff.png")).string();
+        write_file_atomic(actual_path, encode_png(actual.rgba.data(), g.width, g.height));
+        write_file_atomic(diff_path, encode_png(diff.rgba.data(), g.width, g.height));
+        ADD_FAILURE() << g.name << ": " << r.mismatched << " mismatched pixels (max channel delta "
+                      << r.max_channel_delta << ")\n  reference " << ref_path << "\n  actual    " << actual_path
+                      << "\n  diff      " << diff_path << "\n  if the change is intended: tools/update-goldens";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Goldens, GoldenFrame, ::testing::ValuesIn(goldens()),
+                         [](const auto& test_info) { return test_info.param.name; });
+
+TEST(Goldens, ListCoversTheCanonicalScenes) {
+    std::set<std::string> names;
+    for (const Golden& g : goldens()) names.insert(g.name);
+    for (const char* n : {"drop", "head_on", "pendulum_90", "chain", "galton", "pile"})
+        EXPECT_TRUE(names.count(n)) << n;
+}
+
+} // namespace
+} // namespace vbx
