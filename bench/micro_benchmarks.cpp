@@ -9,10 +9,12 @@
 
 #include "frame_draw.h"
 #include "grid.h"
+#include "image_diff.h"
 #include "png_io.h"
 #include "relax.h"
 #include "render_gl.h"
 #include "scene_load.h"
+#include "simulation.h"
 #include "world.h"
 
 namespace {
@@ -104,6 +106,50 @@ void BM_EncodePng(benchmark::State& state) {
 }
 BENCHMARK(BM_EncodePng<vbx::PngEncoder::stb_default>)->Name("BM_EncodePng/stb_default")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EncodePng<vbx::PngEncoder::fast>)->Name("BM_EncodePng/fast")->Unit(benchmark::kMillisecond);
+
+// Two 1000 × 1000 frames of the Galton board 0.05 s apart: the diff alone, and PNG decoding.
+const std::pair<vbx::Rgba8Image, vbx::Rgba8Image>& frame_pair() {
+    static std::pair<vbx::Rgba8Image, vbx::Rgba8Image> pair;
+    if (pair.first.rgba.empty()) {
+        vbx::Scene s = vbx::load_scene_file(std::string(VERLETBOX_SCENES_DIR) + "/galton.toml");
+        s.render = vbx::RenderDef{1000, 1000, 0x101018, vbx::ColorMode::particle};
+        pair.first = {1000, 1000, vbx::render_at(s, 2.0, 2)};
+        pair.second = {1000, 1000, vbx::render_at(s, 2.05, 2)};
+    }
+    return pair;
+}
+
+void BM_DiffImages(benchmark::State& state) {
+    const auto& [a, b] = frame_pair();
+    vbx::DiffOptions o;
+    o.include_aa = state.range(0) != 0;
+    std::int64_t mismatched = 0;
+    for (auto _ : state) mismatched = vbx::diff_images(a, b, o).mismatched;
+    state.counters["mismatched"] = static_cast<double>(mismatched);
+}
+BENCHMARK(BM_DiffImages)->ArgName("include_aa")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// A golden test's usual case: the same frame with one pixel changed.
+void BM_DiffNearlyIdentical(benchmark::State& state) {
+    const vbx::Rgba8Image& a = frame_pair().first;
+    vbx::Rgba8Image b = a;
+    b.rgba[4 * (500 * 1000 + 500)] ^= 0x80;
+    std::int64_t mismatched = 0;
+    for (auto _ : state) mismatched = vbx::diff_images(a, b, {}).mismatched;
+    state.counters["mismatched"] = static_cast<double>(mismatched);
+}
+BENCHMARK(BM_DiffNearlyIdentical)->Unit(benchmark::kMillisecond);
+
+void BM_DecodePng(benchmark::State& state) {
+    const auto& [a, b] = frame_pair();
+    const std::string path = "/tmp/verletbox_bench_decode.png";
+    vbx::write_file_atomic(path, vbx::encode_png(a.rgba.data(), 1000, 1000));
+    std::vector<std::uint8_t> rgba;
+    int w = 0, h = 0;
+    std::string error;
+    for (auto _ : state) vbx::read_png(path, rgba, w, h, error);
+}
+BENCHMARK(BM_DecodePng)->Unit(benchmark::kMillisecond);
 
 void sizes(benchmark::internal::Benchmark* b) {
     for (std::int64_t n : {10000, 100000})

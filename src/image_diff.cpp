@@ -140,6 +140,10 @@ DiffResult diff_images(const Rgba8Image& a, const Rgba8Image& b, const DiffOptio
                 continue;
             }
             ++compared;
+            if (wa[i] == wb[i]) { // equal pixels (the most): nothing to measure
+                if (diff) paint_grey(a.rgba.data(), pos, o.alpha, *diff);
+                continue;
+            }
             for (int c = 0; c < 3; ++c) {
                 const int d = std::abs(static_cast<int>(a.rgba[pos + c]) - static_cast<int>(b.rgba[pos + c]));
                 r.max_channel_delta = std::max(r.max_channel_delta, d);
@@ -147,7 +151,7 @@ DiffResult diff_images(const Rgba8Image& a, const Rgba8Image& b, const DiffOptio
             }
             r.max_channel_delta =
                 std::max(r.max_channel_delta, std::abs(static_cast<int>(a.rgba[pos + 3]) - b.rgba[pos + 3]));
-            const double delta = wa[i] == wb[i] ? 0.0 : colour_delta(a.rgba.data(), b.rgba.data(), pos, pos, false);
+            const double delta = colour_delta(a.rgba.data(), b.rgba.data(), pos, pos, false);
             if (std::abs(delta) > max_delta) {
                 const bool aa = antialiased(va, vb, x, y) || antialiased(vb, va, x, y);
                 if (!o.include_aa && aa) {
