@@ -5,7 +5,7 @@
 set -euo pipefail
 readme="$1"; exe="$2"; repo="$(dirname "$readme")"
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
-ln -s "$repo/scenes" "$work/scenes"; mkdir -p "$work/out"
+ln -s "$repo/scenes" "$work/scenes"; ln -s "$repo/tests" "$work/tests"; mkdir -p "$work/out"
 count=0
 while IFS= read -r line; do
   cmd="${line%%#*}"                       # drop a trailing comment
