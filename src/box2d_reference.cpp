@@ -26,6 +26,7 @@ struct Box2dWorld::Impl {
         const Vec2 g = s.forces.gravity.value_or(Vec2{});
         world.SetGravity(b2Vec2(static_cast<float>(g.x), static_cast<float>(g.y)));
         world.SetAllowSleeping(false);
+        world.SetContinuousPhysics(s.box2d.continuous);
         // Everything but gravity is applied by hand each step, from verletbox's force code.
         forces = s.forces;
         forces.gravity.reset();

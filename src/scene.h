@@ -36,7 +36,8 @@ struct RenderDef {
 struct Box2dDef {
     int velocity_iterations = 8;
     int position_iterations = 3;
-    int substeps = 1; // Box2D steps per frame (Box2D is tuned for 60 Hz steps)
+    int substeps = 1;       // Box2D steps per frame (Box2D is tuned for 60 Hz steps)
+    bool continuous = true; // Box2D's continuous collision (time of impact) against static bodies
 };
 
 /// Where `run` writes when no flag says otherwise; paths relative to the current directory.

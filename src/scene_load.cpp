@@ -311,6 +311,7 @@ void read_box2d(Fields& top, Scene& s) {
     s.box2d.velocity_iterations = static_cast<int>(f->integer("velocity_iterations", 8, 1, 1000));
     s.box2d.position_iterations = static_cast<int>(f->integer("position_iterations", 3, 1, 1000));
     s.box2d.substeps = static_cast<int>(f->integer("substeps", 1, 1, 1000));
+    s.box2d.continuous = f->boolean("continuous", true);
     f->finish();
 }
 

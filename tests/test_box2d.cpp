@@ -121,6 +121,33 @@ c = 1.0
     EXPECT_NEAR(b2.velocities()[0], 10.0 * std::exp(-0.5 * 2.0), 0.01 * 10.0 * std::exp(-1.0));
 }
 
+// [box2d] continuous = false turns Box2D's time-of-impact solver off (it dominates Box2D's time
+// on tall piles); a slow drop still lands on the floor's skin.
+TEST(Box2d, ContinuousCollisionKey) {
+    Scene s = shipped("drop.toml");
+    EXPECT_TRUE(s.box2d.continuous);
+    const Scene off = load_scene_string(R"(
+[time]
+fps = 60
+duration = 2.0
+[[particles]]
+pos = [2.0, 5.0]
+radius = 0.5
+[forces.gravity]
+g = [0.0, -10.0]
+[collisions]
+[box2d]
+continuous = false
+velocity_iterations = 6
+)",
+                                        "cc.toml");
+    EXPECT_FALSE(off.box2d.continuous);
+    EXPECT_EQ(off.box2d.velocity_iterations, 6);
+    const CompareResult r = compare_scene(off, {});
+    EXPECT_GE(r.final_y_box2d[0], 0.5);
+    EXPECT_LE(r.final_y_box2d[0], 0.5 + kSkin);
+}
+
 TEST(Box2d, RefusesScenesItCannotRepresent) {
     const Scene pendulum = shipped("pendulum_90.toml");
     EXPECT_NE(box2d_unsupported(pendulum).find("1-DOF angle system"), std::string::npos);
