@@ -13,9 +13,6 @@ namespace vbx {
 
 std::string box2d_unsupported(const Scene& s) {
     if (s.pendulum) return "a pendulum scene is a 1-DOF angle system, not bodies: Box2D has nothing to simulate";
-    if (!s.collisions) return "the scene declares no [collisions]: there is nothing for Box2D to check";
-    if (!s.collisions->circles)
-        return "its circles do not collide ([collisions] circles = false); Box2D bodies always do";
     return {};
 }
 
@@ -34,6 +31,9 @@ struct Box2dWorld::Impl {
         bodies.reserve(n);
         mass.reserve(n);
         fixed.reserve(n);
+        // Without [collisions] (or with circles = false) the bodies pass through each other:
+        // Box2D then checks the forces and the integration alone.
+        const bool collide = s.collisions && s.collisions->circles;
         for (const ParticleDef& p : s.particles) {
             b2BodyDef bd;
             bd.type = p.fixed ? b2_staticBody : b2_dynamicBody;
@@ -49,6 +49,7 @@ struct Box2dWorld::Impl {
             fd.density = static_cast<float>(p.mass / (std::numbers::pi * p.radius * p.radius)); // m = ρπr²
             fd.friction = 0.0f;
             fd.restitution = 0.0f;
+            if (!collide) fd.filter.maskBits = 0;
             body->CreateFixture(&fd);
             bodies.push_back(body);
             mass.push_back(p.mass);
@@ -136,6 +137,7 @@ double Box2dWorld::kinetic_energy() {
 
 OverlapStats Box2dWorld::overlap_stats() {
     const Scene& s = impl_->scene;
+    if (!s.collisions || !s.collisions->circles) return {}; // bodies that pass through each other
     UniformGrid grid;
     double max_d = 0.0;
     for (const ParticleDef& p : s.particles) max_d = std::max(max_d, 2.0 * p.radius);

@@ -4,7 +4,8 @@
 //
 // Mapping: circles → dynamic bodies (fixed rotation, friction 0, restitution 0, density such
 // that the mass matches, no sleeping); static circles → static bodies; the window → four
-// static edges; gravity → the world's gravity; every other declared force is computed by
+// static edges (when the scene clamps to its window); gravity → the world's gravity; without
+// [collisions] the bodies do not collide; every other declared force is computed by
 // verletbox's own force code on Box2D's state and applied to the body centres each step.
 // Box2D's own limits stay in: b2_maxTranslation (2 m per step), b2_linearSlop (0.005 m of
 // overlap left at rest), the edges' 0.01 m skin (b2_polygonRadius).

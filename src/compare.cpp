@@ -160,11 +160,11 @@ std::string compare_table(const Scene& s, const CompareResult& r) {
     const EngineStats &v = r.verletbox, &b = r.box2d;
     const Box2dLimits lim = box2d_limits();
     auto t = [](double x) { return x < 0.0 ? std::string("not within the run") : fmt::format("{:.3f} s", x); };
-    std::string out =
-        fmt::format("{}: {} frames of {:.4g} s; verletbox {} substeps x {} pass(es), Box2D {} step(s) "
-                    "per frame at {}/{} iterations, continuous collision {}\n\n",
-                    s.source, r.frames, r.frame_interval, s.substeps, s.collisions->passes, s.box2d.substeps,
-                    s.box2d.velocity_iterations, s.box2d.position_iterations, s.box2d.continuous ? "on" : "off");
+    std::string out = fmt::format(
+        "{}: {} frames of {:.4g} s; verletbox {} substeps x {} pass(es), Box2D {} step(s) "
+        "per frame at {}/{} iterations, continuous collision {}\n\n",
+        s.source, r.frames, r.frame_interval, s.substeps, s.collisions ? s.collisions->passes : 0, s.box2d.substeps,
+        s.box2d.velocity_iterations, s.box2d.position_iterations, s.box2d.continuous ? "on" : "off");
     out += "| | verletbox | Box2D 2.4.1 |\n|---|---|---|\n";
     out += fmt::format("| wall time (stepping) | {:.3f} s | {:.3f} s |\n", v.wall_seconds, b.wall_seconds);
     const double frames = static_cast<double>(r.frames);

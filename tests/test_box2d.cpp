@@ -148,11 +148,23 @@ velocity_iterations = 6
     EXPECT_LE(r.final_y_box2d[0], 0.5 + kSkin);
 }
 
+// Without collisions Box2D checks the forces and the integration: on projectile.toml its
+// semi-implicit Euler step (v first, then x with the new v) at h = 1/20 s lands exactly
+// g h t / 2 below the closed form, where Verlet with the second-order start is exact.
+TEST(Box2d, ProjectileShowsSemiImplicitEulerError) {
+    const Scene s = shipped("projectile.toml");
+    const CompareResult r = compare_scene(s, {});
+    const double t = 2.0, g = 9.81, h = s.frame_interval();
+    const double exact = 1.0 + 10.0 * t - 0.5 * g * t * t;
+    EXPECT_NEAR(r.final_y_verletbox[0], exact, 1e-9);
+    EXPECT_NEAR(r.final_y_box2d[0], exact - 0.5 * g * h * t, 1e-4); // Box2D computes in float
+}
+
 TEST(Box2d, RefusesScenesItCannotRepresent) {
     const Scene pendulum = shipped("pendulum_90.toml");
     EXPECT_NE(box2d_unsupported(pendulum).find("1-DOF angle system"), std::string::npos);
     EXPECT_THROW(compare_scene(pendulum, {}), std::invalid_argument);
-    EXPECT_NE(box2d_unsupported(shipped("spring.toml")).find("no [collisions]"), std::string::npos);
+    EXPECT_TRUE(box2d_unsupported(shipped("spring.toml")).empty()); // bodies with forces, no collisions
 }
 
 } // namespace

@@ -268,7 +268,7 @@ TEST_F(Cli, BenchWithBox2dHasEngineColumnAndRatio) {
     EXPECT_NE(r.out.find("\nverletbox,"), std::string::npos);
     EXPECT_NE(r.out.find("\nbox2d,"), std::string::npos);
     EXPECT_NE(r.out.find("\nratio: verletbox "), std::string::npos) << r.out;
-    EXPECT_EQ(run("bench " + vbx::test::scene_path("spring.toml") + " --box2d").code, 2);
+    EXPECT_EQ(run("bench " + vbx::test::scene_path("pendulum_10.toml") + " --box2d").code, 2);
 }
 
 // diff: exit 0 when the counted pixels match (or within an allowance), 1 when they differ, 2 on
