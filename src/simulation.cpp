@@ -106,12 +106,41 @@ private:
 bool wants_frames(const RunOptions& o) { return !o.frames_dir.empty() || !o.video.empty(); }
 bool stop_requested(const RunOptions& o) { return o.stop && o.stop->load(); }
 
+// A frame is every `substeps` steps, plus the last step.
+bool is_frame(std::int64_t step, std::int64_t total, int substeps) { return step % substeps == 0 || step == total; }
+
+/// Steps 1 … total: step(k), then at each frame output(); stops after the frame in hand when
+/// options.stop is set. Returns whether it stopped early; `simulate` accumulates step time.
+template <class Step, class Output>
+bool drive(const Scene& s, const RunOptions& o, std::int64_t total, bool rendering, double& simulate, Step&& step,
+           Output&& output) {
+    Progress progress(o.progress, total, s.substeps, rendering);
+    for (std::int64_t k = 1; k <= total; ++k) {
+        const auto t0 = Clock::now();
+        step(k);
+        simulate += seconds_since(t0);
+        if (is_frame(k, total, s.substeps)) {
+            output();
+            if (stop_requested(o)) return true;
+        }
+        progress.update(k);
+    }
+    return false;
+}
+
+/// Wait for the frames in flight and record where their time went.
+void collect_frames(FrameOutput* frames, double simulate, RunSummary& r) {
+    if (!frames) return;
+    frames->finish();
+    frames->timing().simulate = simulate;
+    r.timing = frames->timing();
+    r.frames_written = frames->frames();
+    r.gl_description = frames->describe();
+}
+
 std::int64_t total_steps(const Scene& s, const RunOptions& o) {
     return o.duration ? std::max<std::int64_t>(1, std::llround(*o.duration / s.h)) : s.steps();
 }
-
-// A frame is every `substeps` steps, plus the last step.
-bool is_frame(std::int64_t step, std::int64_t total, int substeps) { return step % substeps == 0 || step == total; }
 
 RunSummary run_world(const Scene& s, const RunOptions& o) {
     RunSummary r;
@@ -139,30 +168,12 @@ RunSummary run_world(const Scene& s, const RunOptions& o) {
     };
     r.energy_initial = world.kinetic_energy() + world.potential_energy();
     output_frame();
-    Progress progress(o.progress, total, s.substeps, frames != nullptr);
     const auto start = Clock::now();
     double simulate = 0.0;
-    for (std::int64_t k = 1; k <= total; ++k) {
-        const auto t0 = Clock::now();
-        world.step();
-        simulate += seconds_since(t0);
-        if (is_frame(k, total, s.substeps)) {
-            output_frame();
-            if (stop_requested(o)) { // the frame in hand is complete: stop here
-                r.interrupted = true;
-                break;
-            }
-        }
-        progress.update(k);
-    }
+    r.interrupted = drive(
+        s, o, total, frames != nullptr, simulate, [&](std::int64_t) { world.step(); }, output_frame);
     r.wall_seconds = seconds_since(start);
-    if (frames) {
-        frames->finish();
-        frames->timing().simulate = simulate;
-        r.timing = frames->timing();
-        r.frames_written = frames->frames();
-        r.gl_description = frames->describe();
-    }
+    collect_frames(frames.get(), simulate, r);
     r.energy_final = world.kinetic_energy() + world.potential_energy();
     r.steps = world.steps_taken();
     r.final_time = world.time();
@@ -203,31 +214,19 @@ RunSummary run_pendulum(const Scene& s, const RunOptions& o) {
     };
     r.energy_initial = scale * pendulum_energy(sys.g_over_l, st.x[0], st.v[0]);
     output_frame();
-    Progress progress(o.progress, total, s.substeps, frames != nullptr);
     const auto start = Clock::now();
-    for (std::int64_t k = 1; k <= total; ++k) {
+    double simulate = 0.0;
+    auto advance = [&](std::int64_t k) {
         step(s.integrator, s.h, sys, st);
         sync_velocity(s.integrator, s.h, sys, st); // w at every step, for the crossing detector
         if (!std::isfinite(st.x[0]) || !std::isfinite(st.v[0]))
             throw RunError(fmt::format("step {} (t = {:g} s): the pendulum's state is non-finite (theta = {}, w = {})",
                                        k, st.t, st.x[0], st.v[0]));
         detector.observe(st.t, st.v[0]);
-        if (is_frame(k, total, s.substeps)) {
-            output_frame();
-            if (stop_requested(o)) {
-                r.interrupted = true;
-                break;
-            }
-        }
-        progress.update(k);
-    }
+    };
+    r.interrupted = drive(s, o, total, frames != nullptr, simulate, advance, output_frame);
     r.wall_seconds = seconds_since(start);
-    if (frames) {
-        frames->finish();
-        r.timing = frames->timing();
-        r.frames_written = frames->frames();
-        r.gl_description = frames->describe();
-    }
+    collect_frames(frames.get(), simulate, r);
     r.energy_final = scale * pendulum_energy(sys.g_over_l, st.x[0], st.v[0]);
     r.kinetic_energy = 0.5 * scale * st.v[0] * st.v[0];
     r.steps = st.step;
