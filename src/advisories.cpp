@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -51,7 +52,7 @@ std::vector<std::string> describe(const Scene& s) {
         const PendulumDef& p = *s.pendulum;
         out.push_back(fmt::format("pendulum: 1-DOF angle system, l = {:g} m, g = {:g} m/s^2, theta0 = {:g} deg, "
                                   "w0 = {:g} rad/s",
-                                  p.length, p.g, p.theta0 * 180.0 / 3.141592653589793, p.omega0));
+                                  p.length, p.g, p.theta0 * 180.0 / std::numbers::pi, p.omega0));
         out.push_back("velocity needed by forces: no");
         return out;
     }

@@ -146,17 +146,12 @@ OverlapStats World::overlap_stats() {
     return vbx::overlap_stats(grid_, bodies_);
 }
 
-std::vector<std::pair<std::uint32_t, std::uint32_t>> World::overlapping_pairs(bool all_pairs) {
-    grid_.build(state_.x, max_diameter_, pool_.get());
-    gather(all_pairs ? nullptr : grid_.order().data());
-    return all_pairs ? vbx::overlapping_pairs_all(bodies_) : vbx::overlapping_pairs(grid_, bodies_);
-}
-
 void World::check_finite() {
     // A coordinate that is NaN, infinite, or far past any valid scene (scene coordinates are
     // limited to 1e9 m) stops the run. Checked per chunk in parallel, named only when found.
     auto runaway = [](double q) { return !(std::abs(q) < 1e150); };
-    std::vector<std::uint8_t> bad(pool_->threads(), 0);
+    std::vector<std::uint8_t>& bad = chunk_bad_;
+    bad.assign(pool_->threads(), 0);
     const std::size_t dof = state_.x.size(), tasks = bad.size();
     pool_->run(tasks, [&](std::size_t t) {
         bool any = false;

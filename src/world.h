@@ -41,8 +41,6 @@ public:
     double kinetic_energy();
     /// Overlaps and contacts of the current state (none without collisions).
     OverlapStats overlap_stats();
-    /// The overlapping pairs, found by the grid or by all pairs: the broad phase's oracle.
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping_pairs(bool all_pairs);
     unsigned threads() const { return pool_->threads(); }
     double potential_energy() const;
     /// FNV-1a over the raw bits of positions and velocities at the current time.
@@ -69,6 +67,7 @@ private:
     std::vector<std::uint32_t> group_;
     std::vector<std::uint8_t> fixed_;
     std::vector<double> share_weight_; // relaxation: 1 or 1/m, 0 for static circles
+    std::vector<std::uint8_t> chunk_bad_; // check_finite: one flag a thread
 
     std::optional<CollisionDef> collisions_;
     double width_, height_, max_diameter_ = 0.0;
