@@ -7,7 +7,6 @@
 #include <box2d/box2d.h>
 
 #include "forces.h"
-#include "grid.h"
 
 namespace vbx {
 
@@ -53,6 +52,7 @@ struct Box2dWorld::Impl {
             body->CreateFixture(&fd);
             bodies.push_back(body);
             mass.push_back(p.mass);
+            radius.push_back(p.radius);
             fixed.push_back(p.fixed ? 1 : 0);
         }
         if (s.collisions && s.collisions->window) {
@@ -104,7 +104,7 @@ struct Box2dWorld::Impl {
     b2World world;
     ForceSet forces;
     std::vector<b2Body*> bodies;
-    std::vector<double> mass, xy, v, f;
+    std::vector<double> mass, radius, xy, v, f;
     std::vector<std::uint8_t> fixed;
     double t = 0.0;
 };
@@ -138,17 +138,7 @@ double Box2dWorld::kinetic_energy() {
 OverlapStats Box2dWorld::overlap_stats() {
     const Scene& s = impl_->scene;
     if (!s.collisions || !s.collisions->circles) return {}; // bodies that pass through each other
-    UniformGrid grid;
-    double max_d = 0.0;
-    for (const ParticleDef& p : s.particles) max_d = std::max(max_d, 2.0 * p.radius);
-    grid.build(impl_->xy, max_d);
-    RelaxBodies b;
-    for (std::uint32_t i : grid.order()) {
-        const ParticleDef& p = s.particles[i];
-        b.body.push_back({impl_->xy[2 * i], impl_->xy[2 * i + 1], p.radius, p.fixed ? 0.0 : 1.0});
-        b.id.push_back(i);
-    }
-    return vbx::overlap_stats(grid, b);
+    return overlap_stats_of(impl_->xy, impl_->radius, impl_->fixed);
 }
 
 } // namespace vbx

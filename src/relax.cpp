@@ -334,6 +334,22 @@ OverlapStats overlap_stats(const UniformGrid& g, const RelaxBodies& b) {
     return s;
 }
 
+OverlapStats overlap_stats_of(std::span<const double> xy, std::span<const double> radius,
+                              std::span<const std::uint8_t> fixed, ThreadPool* pool) {
+    double max_diameter = 0.0;
+    for (double r : radius) max_diameter = std::max(max_diameter, 2.0 * r);
+    UniformGrid grid;
+    grid.build(xy, max_diameter, pool);
+    RelaxBodies b;
+    b.body.reserve(radius.size());
+    b.id.reserve(radius.size());
+    for (std::uint32_t i : grid.order()) {
+        b.body.push_back({xy[2 * i], xy[2 * i + 1], radius[i], fixed[i] ? 0.0 : 1.0}); // w: only static or not
+        b.id.push_back(i);
+    }
+    return overlap_stats(grid, b);
+}
+
 std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping_pairs(const UniformGrid& g, const RelaxBodies& b) {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
     for_each_candidate_pair(g, [&](std::size_t i, std::size_t j) {

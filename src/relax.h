@@ -65,6 +65,11 @@ struct OverlapStats {
 /// two static circles (pegs may overlap each other by design).
 OverlapStats overlap_stats(const UniformGrid& grid, const RelaxBodies& b);
 
+/// Overlap statistics of circles at `xy` (2N) with radii `radius` (N); `fixed` marks static
+/// circles. Bins them on its own grid: for any engine's state (verletbox's or Box2D's).
+OverlapStats overlap_stats_of(std::span<const double> xy, std::span<const double> radius,
+                              std::span<const std::uint8_t> fixed, ThreadPool* pool = nullptr);
+
 /// The pairs (lo id, hi id) that overlap, sorted: what the broad phase must find.
 std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping_pairs(const UniformGrid& grid, const RelaxBodies& b);
 std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping_pairs_all(const RelaxBodies& b);

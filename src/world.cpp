@@ -141,9 +141,7 @@ void World::scatter() {
 
 OverlapStats World::overlap_stats() {
     if (!collisions_ || !collisions_->circles) return {};
-    grid_.build(state_.x, max_diameter_, pool_.get());
-    gather(grid_.order().data());
-    return vbx::overlap_stats(grid_, bodies_);
+    return overlap_stats_of(state_.x, radius_, fixed_, pool_.get());
 }
 
 void World::check_finite() {

@@ -66,7 +66,7 @@ private:
     std::vector<double> mass_, inv_mass_, radius_;
     std::vector<std::uint32_t> group_;
     std::vector<std::uint8_t> fixed_;
-    std::vector<double> share_weight_; // relaxation: 1 or 1/m, 0 for static circles
+    std::vector<double> share_weight_;    // relaxation: 1 or 1/m, 0 for static circles
     std::vector<std::uint8_t> chunk_bad_; // check_finite: one flag a thread
 
     std::optional<CollisionDef> collisions_;
