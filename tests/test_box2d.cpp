@@ -63,25 +63,8 @@ TEST(Box2d, WallAgrees) {
 // A 400-circle pile: the two engines pack it alike. Centre-of-mass heights within 2 %,
 // contacts per circle within 15 % (packing); the overlaps are reported side by side.
 TEST(Box2d, SmallPileStatisticsAgree) {
-    const Scene s = load_scene_string(R"(
-[world]
-width = 20.0
-height = 50.0
-[time]
-fps = 60
-duration = 8.0
-[[particles]]
-kind = "grid"
-origin = [0.7, 0.7]
-spacing = [1.2, 1.2]
-count = [16, 25]
-jitter = 0.05
-radius = 0.5
-[forces.gravity]
-g = [0.0, -10.0]
-[collisions]
-)",
-                                      "pile400.toml");
+    Scene s = shipped("pile_400.toml");
+    s.duration = 8.0;
     CompareOptions o;
     o.threads = 2;
     const CompareResult r = compare_scene(s, o);

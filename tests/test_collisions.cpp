@@ -68,25 +68,7 @@ TEST(Collisions, WallStopsCircleInsideWindow) {
 // dropped from a lattice, Gauss–Seidel at 8 substeps × 1 pass. Measured: 0.23 J per circle
 // at 3 s, 0.014 at 6 s (still sliding), 1e-5 at 20 s.
 TEST(Collisions, SmallPileSettles) {
-    const Scene s = load_scene_string(R"(
-[world]
-width = 20.0
-height = 50.0
-[time]
-fps = 60
-duration = 20.0
-[[particles]]
-kind = "grid"
-origin = [0.7, 0.7]
-spacing = [1.2, 1.2]
-count = [16, 25]
-jitter = 0.05
-radius = 0.5
-[forces.gravity]
-g = [0.0, -10.0]
-[collisions]
-)",
-                                      "pile400.toml");
+    const Scene s = shipped("pile_400.toml");
     World w(s, 2);
     run_to_end(w, s);
     const OverlapStats o = w.overlap_stats();
