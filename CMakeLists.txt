@@ -44,7 +44,9 @@ add_library(verletbox_lib STATIC
   src/atomic_file.cpp
   src/bench.cpp
   src/box2d_reference.cpp
+  src/collision_sweep.cpp
   src/compare.cpp
+  src/exact.cpp
   src/forces.cpp
   src/frame_draw.cpp
   src/frame_output.cpp
@@ -55,17 +57,32 @@ add_library(verletbox_lib STATIC
   src/pendulum.cpp
   src/png_io.cpp
   src/png_stb_default.cpp
+  src/reference_problems.cpp
   src/relax.cpp
+  src/report.cpp
+  src/report_files.cpp
+  src/report_stamp.cpp
   src/render_gl.cpp
   src/scene_fields.cpp
   src/scene_load.cpp
   src/simulation.cpp
+  src/stability.cpp
   src/thread_pool.cpp
+  src/work_precision.cpp
   src/world.cpp
 )
 target_include_directories(verletbox_lib PUBLIC src)
 target_link_libraries(verletbox_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt
                                      PRIVATE verletbox_flags PkgConfig::OSMESA ZLIB::ZLIB stb_headers Threads::Threads box2d::box2d)
+
+# The report stamps the flags it was built with and the commit of this source tree.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" VERLETBOX_BUILD_TYPE_UPPER)
+set(VERLETBOX_STAMP_FLAGS "${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${VERLETBOX_BUILD_TYPE_UPPER}} -ffp-contract=off")
+if(VERLETBOX_SANITIZE)
+  string(APPEND VERLETBOX_STAMP_FLAGS " -fsanitize=address,undefined")
+endif()
+set_source_files_properties(src/report_stamp.cpp PROPERTIES COMPILE_DEFINITIONS
+  "VERLETBOX_CXX_FLAGS=\"${VERLETBOX_STAMP_FLAGS}\";VERLETBOX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 add_executable(verletbox src/cli/main.cpp)
 target_link_libraries(verletbox PRIVATE verletbox_lib CLI11::CLI11 verletbox_flags)

@@ -14,6 +14,9 @@ set(VERLETBOX_TESTS
   test_box2d
   test_image_diff
   test_golden
+  test_exact
+  test_stability
+  test_report
 )
 
 foreach(name IN LISTS VERLETBOX_TESTS)

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "fit.h"
 #include "integrators.h"
 
 namespace vbx::test {
@@ -51,19 +52,7 @@ IntegratorState integrate(System sys, IntegratorSettings s, double h, std::int64
     return st;
 }
 
-/// Least-squares slope of log(error) against log(h).
-inline double fitted_order(const std::vector<double>& hs, const std::vector<double>& errors) {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    const double n = static_cast<double>(hs.size());
-    for (std::size_t i = 0; i < hs.size(); ++i) {
-        const double x = std::log(hs[i]), y = std::log(errors[i]);
-        sx += x;
-        sy += y;
-        sxx += x * x;
-        sxy += x * y;
-    }
-    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
+using vbx::fitted_order;
 
 inline std::string scene_path(const std::string& name) { return std::string(VERLETBOX_SCENES_DIR) + "/" + name; }
 

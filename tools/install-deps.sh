@@ -13,6 +13,7 @@ packages=(
   libstb-dev                         # PNG encode/decode
   zlib1g-dev                         # the PNG encoder's deflate
   libbox2d-dev                       # the Box2D 2.4.1 reference
+  gnuplot-nox                        # the plots of `verletbox report`
 )
 
 missing=()

@@ -23,6 +23,7 @@
 #include "frame_output.h"
 #include "image_diff.h"
 #include "png_io.h"
+#include "report.h"
 #include "scene_load.h"
 #include "simulation.h"
 #include "thread_pool.h"
@@ -287,6 +288,14 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 10000000));
     compare_cmd->add_option("--threads", compare_threads, "verletbox's threads (default: all)");
 
+    vbx::ReportOptions report_options;
+    auto* report_cmd = app.add_subcommand(
+        "report", "Measure speed against error: work-precision, stability map, long energy runs, collisions");
+    report_cmd->add_option("--out", report_options.out_dir, "Folder for index.md, CSVs and plots (default: report)");
+    report_cmd->add_option("--scenes", report_options.scenes_dir,
+                           "Folder holding the reference scenes and pile_5k.toml (default: scenes)");
+    report_cmd->add_flag("--quick", report_options.quick, "Fewer steps, frames and repeats (under a minute)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -301,6 +310,11 @@ int main(int argc, char** argv) {
         if (*run_cmd) return run(run_args);
         if (*bench_cmd) return bench(bench_args);
         if (*diff_cmd) return diff(diff_args);
+        if (*report_cmd) {
+            report_options.progress = &std::cerr;
+            vbx::write_report(report_options);
+            return 0;
+        }
         if (*compare_cmd) {
             const vbx::Scene scene = vbx::load_scene_file(compare_scene);
             if (const std::string why = vbx::box2d_unsupported(scene); !why.empty()) {

@@ -1,0 +1,36 @@
+#pragma once
+// A dense pile swept over substeps × relaxation passes, next to Box2D at its iteration counts
+// (MISSION §9): speed against the error a pile shows, overlap left and kinetic energy left.
+#include <span>
+#include <string>
+#include <vector>
+
+#include "bench.h"
+#include "scene.h"
+#include "work_precision.h"
+
+namespace vbx {
+
+struct CollisionSweepRow {
+    BenchRow bench;               // engine, ms/frame, overlaps and kinetic energy at the end
+    int substeps = 0, passes = 0; // verletbox: steps per frame, relaxation passes per step
+    int velocity_iterations = 0;  // box2d
+    RunStatus status = RunStatus::ok;
+    bool pareto_overlap = false; // on the front of (ms/frame, mean overlap)
+    bool pareto_energy = false;  // on the front of (ms/frame, kinetic energy)
+};
+
+struct CollisionSweepPlan {
+    std::vector<int> substeps, passes, box2d_iterations;
+    std::int64_t frames = 600;
+    unsigned threads = 1; // verletbox's; Box2D 2.4.1 runs on one
+};
+
+/// Every combination, in plan order: verletbox rows first, then Box2D's. The frame interval
+/// stays the scene's, so h = interval / substeps.
+std::vector<CollisionSweepRow> collision_sweep(const Scene& pile, const CollisionSweepPlan& plan);
+
+/// Marks the rows no other row beats on both time and error (diverged rows take no part).
+void mark_pareto_fronts(std::vector<CollisionSweepRow>& rows);
+
+} // namespace vbx

@@ -1,0 +1,278 @@
+// `verletbox report --quick`, made once for the suite, read back from its CSVs: fitted orders
+// against theory, stability limits against theory, and no run missing or hidden.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "png_io.h"
+#include "reference_problems.h"
+#include "report.h"
+#include "scene_load.h"
+#include "stability.h"
+#include "test_support.h"
+
+namespace vbx {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A CSV file as rows of named cells (quoted cells may hold commas).
+struct Csv {
+    std::vector<std::map<std::string, std::string>> rows;
+    double num(std::size_t i, const std::string& col) const { return std::stod(rows[i].at(col)); }
+};
+
+std::vector<std::string> split(const std::string& line) {
+    std::vector<std::string> cells(1);
+    bool quoted = false;
+    for (char c : line) {
+        if (c == '"')
+            quoted = !quoted;
+        else if (c == ',' && !quoted)
+            cells.emplace_back();
+        else
+            cells.back() += c;
+    }
+    return cells;
+}
+
+Csv read_csv(const fs::path& p) {
+    std::ifstream in(p);
+    EXPECT_TRUE(in) << p;
+    std::string line;
+    std::getline(in, line);
+    const std::vector<std::string> header = split(line);
+    Csv csv;
+    while (std::getline(in, line)) {
+        const std::vector<std::string> cells = split(line);
+        EXPECT_EQ(cells.size(), header.size()) << p << ": " << line;
+        std::map<std::string, std::string> row;
+        for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+        csv.rows.push_back(row);
+    }
+    return csv;
+}
+
+const char* kProblems[] = {"projectile", "spring", "damped_spring", "pendulum_10", "pendulum_170"};
+
+class Report : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        dir_ = fs::temp_directory_path() / ("verletbox_report_" + std::to_string(::getpid()));
+        fs::remove_all(dir_);
+        ReportOptions o;
+        o.out_dir = dir_.string();
+        o.scenes_dir = VERLETBOX_SCENES_DIR;
+        o.quick = true;
+        write_report(o);
+    }
+    static void TearDownTestSuite() { fs::remove_all(dir_); }
+    static Csv csv(const std::string& name) { return read_csv(dir_ / name); }
+    static ReferenceProblem problem(const std::string& name) {
+        return reference_problem(load_scene_file(test::scene_path(name + ".toml")));
+    }
+    static inline fs::path dir_;
+};
+
+// Every fitted order within ±0.1 of theory. Where there is no fit, the reason must be the
+// expected one: second-order methods on the projectile (a quadratic) are exact to rounding;
+// Euler on the 170° pendulum gains energy until it goes over the top before its error is small.
+// One fit is known to miss: RK4 on the 170° pendulum is pre-asymptotic down to the rounding floor
+// (error ratios per halving 32, 34, 36, 44, 121 and, in long double, 7, 9, 13 after that:
+// the h⁴ and h⁵ terms cancel near h = 2e-3), so it is checked to be above 4, not at 4.
+TEST_F(Report, FittedOrdersMatchTheory) {
+    const Csv orders = csv("orders.csv");
+    int fitted = 0;
+    for (std::size_t i = 0; i < orders.rows.size(); ++i) {
+        const auto& r = orders.rows[i];
+        const std::string what = r.at("problem") + " " + r.at("integrator");
+        const double expected = orders.num(i, "expected_order");
+        if (r.at("fitted_order") == "nan") {
+            const bool exact = r.at("problem") == "projectile" && expected >= 2.0;
+            const bool over_the_top = r.at("problem") == "pendulum_170" && r.at("integrator") == "euler";
+            EXPECT_TRUE(exact || over_the_top) << what << ": " << r.at("note");
+            if (exact) {
+                EXPECT_NE(r.at("note").find("exact to rounding"), std::string::npos) << what;
+            }
+            continue;
+        }
+        ++fitted;
+        const double p = orders.num(i, "fitted_order");
+        if (what == "pendulum_170 rk4") {
+            EXPECT_GT(p, 4.1) << "the known pre-asymptotic fit now matches: update this test and the README";
+            continue;
+        }
+        EXPECT_NEAR(p, expected, 0.1) << what;
+        EXPECT_GE(orders.num(i, "points"), 3) << what;
+    }
+    EXPECT_GE(fitted, 28); // 36 rows: 5 exact, 1 without a fit
+}
+
+// Measured stability limits within 2% of theory; "none" (theory 0) found unstable down to 1e-4.
+TEST_F(Report, StabilityLimitsWithinTwoPercentOfTheory) {
+    const Csv s = csv("stability.csv");
+    ASSERT_EQ(s.rows.size(), 13u); // 6 methods on the harmonic spring, 7 on the damped one
+    for (std::size_t i = 0; i < s.rows.size(); ++i) {
+        const double theory = s.num(i, "theory_h_omega"), measured = s.num(i, "measured_h_omega");
+        const std::string what = s.rows[i].at("problem") + " " + s.rows[i].at("integrator");
+        if (theory == 0.0)
+            EXPECT_LT(measured, 1e-4) << what;
+        else
+            EXPECT_NEAR(measured, theory, 0.02 * theory) << what;
+    }
+}
+
+// Every suitable integrator has a row at every h of the sweep (2, 1, … 2^-13), and every
+// integrator not run is in not_run.csv with a reason: nothing is dropped.
+TEST_F(Report, NoRowMissing) {
+    const Csv not_run = csv("not_run.csv");
+    for (const char* name : kProblems) {
+        const ReferenceProblem p = problem(name);
+        const Suitability suit = suitable_integrators(p);
+        const Csv wp = csv(std::string("wp_") + name + ".csv");
+        std::map<std::string, std::set<double>> hs;
+        for (std::size_t i = 0; i < wp.rows.size(); ++i) hs[wp.rows[i].at("integrator")].insert(wp.num(i, "h"));
+        EXPECT_EQ(hs.size(), suit.run.size()) << name;
+        for (const IntegratorChoice& c : suit.run) {
+            ASSERT_EQ(hs[c.label].size(), 15u) << name << " " << c.label;
+            EXPECT_EQ(*hs[c.label].rbegin(), 2.0);
+            EXPECT_EQ(*hs[c.label].begin(), std::ldexp(1.0, -13));
+        }
+        std::set<std::string> methods;
+        for (const IntegratorChoice& c : suit.run) methods.insert(std::string(method_name(c.method)));
+        for (const auto& r : not_run.rows)
+            if (r.at("problem") == name) {
+                EXPECT_FALSE(r.at("reason").empty());
+                methods.insert(r.at("integrator"));
+            }
+        EXPECT_EQ(methods.size(), all_methods().size()) << name << ": every method is run or said why not";
+    }
+}
+
+// Rows past the stability limit are kept and marked: status is `unstable` exactly where the
+// hand-derived map of the method has ρ > 1 at the row's hω (or `diverged`, with infinite
+// errors, where the run ran away). Steps within 1e-6 of ρ = 1 (hω = 2 exactly for the Verlet
+// family: a double root at -1) may fall either side.
+TEST_F(Report, UnstableRowsArePresentAndMarked) {
+    int unstable = 0;
+    for (const char* name : {"spring", "damped_spring"}) {
+        const double zeta = problem(name).zeta;
+        const Csv wp = csv(std::string("wp_") + name + ".csv");
+        for (std::size_t i = 0; i < wp.rows.size(); ++i) {
+            const auto& r = wp.rows[i];
+            const std::string label = r.at("integrator");
+            const Method method = *method_from_name(label.substr(0, label.find("-slides-start")));
+            const double rho = theory_spectral_radius(method, wp.num(i, "h_omega"), zeta);
+            const std::string what = std::string(name) + " " + label + " h " + r.at("h");
+            if (r.at("status") == "diverged") {
+                EXPECT_GT(rho, 1.0) << what;
+                EXPECT_EQ(r.at("max_error"), "inf") << what;
+                continue;
+            }
+            if (std::abs(rho - 1.0) < 1e-6) continue;
+            EXPECT_EQ(r.at("status"), rho > 1.0 ? "unstable" : "ok") << what;
+            unstable += rho > 1.0;
+        }
+    }
+    // Euler undamped (15 rows), staggered damped (15) and the largest steps of the others.
+    EXPECT_GE(unstable, 40);
+}
+
+// The long runs against closed forms: Euler multiplies the spring's energy by (1 + h²ω²) per
+// step; Verlet's energy error (with its reconstructed v) oscillates with amplitude (hω)²/4;
+// staggered on the damped spring grows while the truth decays.
+TEST_F(Report, LongEnergyRunsShowWhatTheoryPredicts) {
+    const Csv e = csv("energy_runs.csv");
+    std::map<std::string, std::size_t> at;
+    for (std::size_t i = 0; i < e.rows.size(); ++i) at[e.rows[i].at("problem") + " " + e.rows[i].at("integrator")] = i;
+    for (const char* name : kProblems)
+        EXPECT_EQ(suitable_integrators(problem(name)).run.size(),
+                  std::count_if(e.rows.begin(), e.rows.end(), [&](auto& r) { return r.at("problem") == name; }));
+    const std::size_t euler = at.at("spring euler"), verlet = at.at("spring verlet"),
+                      st = at.at("damped_spring staggered");
+    const double h = e.num(euler, "h"), n = e.num(euler, "steps_done"), x = 2.0 * h; // ω = 2
+    // Rounding of 10⁴ products: relative 1e-12 of (1 + x²)ⁿ.
+    EXPECT_NEAR(e.num(euler, "final_energy_error"), std::pow(1.0 + x * x, n) - 1.0, 1e-9 * std::pow(1.0 + x * x, n));
+    // The amplitude (hω)²/4 is reached within 1% over the run's many periods.
+    EXPECT_NEAR(e.num(verlet, "max_energy_error"), x * x / 4.0, 0.01 * x * x / 4.0);
+    EXPECT_EQ(e.rows[st].at("status"), "unstable");
+    EXPECT_GT(e.num(st, "final_energy_error"), 1.0);
+}
+
+// MISSION §1: the slides' start delays a pendulum released from rest by h/2, so the period from
+// the first crossing is off by +h (to 5%); the second-order start's is under h/10.
+TEST_F(Report, SlidesStartShiftsThePendulumPeriodByH) {
+    const Csv v = csv("verlet_start.csv");
+    int checked = 0;
+    for (std::size_t i = 0; i < v.rows.size(); ++i) {
+        if (v.rows[i].at("problem").rfind("pendulum", 0) != 0) continue;
+        for (const auto& [col, h] :
+             {std::pair{"period_error_h_0.01", 0.01}, std::pair{"period_error_h_0.001", 0.001}}) {
+            const double err = v.num(i, col);
+            if (v.rows[i].at("start") == "slides")
+                EXPECT_NEAR(err, h, 0.05 * h) << v.rows[i].at("problem");
+            else
+                EXPECT_LT(std::abs(err), 0.1 * h) << v.rows[i].at("problem");
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 8);
+}
+
+// The collision sweep has every combination, and its Pareto fronts are the non-dominated rows.
+TEST_F(Report, CollisionSweepIsCompleteAndItsFrontsAreNonDominated) {
+    const Csv c = csv("collisions.csv");
+    ASSERT_EQ(c.rows.size(), 3u * 2u + 2u); // quick: substeps {1,4,16} × passes {1,4}, Box2D at 4 and 16
+    for (const auto& [flag, col] :
+         {std::pair{"pareto_overlap", "mean_overlap"}, std::pair{"pareto_energy", "kinetic_energy"}}) {
+        int on_front = 0;
+        for (std::size_t i = 0; i < c.rows.size(); ++i) {
+            bool dominated = false;
+            for (std::size_t j = 0; j < c.rows.size(); ++j) {
+                const double ti = c.num(i, "ms_per_frame"), tj = c.num(j, "ms_per_frame");
+                const double ei = c.num(i, col), ej = c.num(j, col);
+                dominated |= tj <= ti && ej <= ei && (tj < ti || ej < ei);
+            }
+            EXPECT_EQ(c.rows[i].at(flag) == "1", !dominated) << flag << " row " << i;
+            on_front += !dominated;
+        }
+        EXPECT_GE(on_front, 1);
+    }
+}
+
+// index.md embeds plots that exist and decode; the stamp names compiler and commit.
+TEST_F(Report, IndexEmbedsRealPlotsAndIsStamped) {
+    std::ifstream in(dir_ / "index.md");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string md = ss.str();
+    const std::regex image(R"(!\[[^\]]*\]\((plots/[a-z0-9_]+\.png)\))");
+    int images = 0;
+    for (auto it = std::sregex_iterator(md.begin(), md.end(), image); it != std::sregex_iterator(); ++it) {
+        std::vector<std::uint8_t> rgba;
+        int width = 0, height = 0;
+        std::string error;
+        EXPECT_TRUE(read_png((dir_ / (*it)[1].str()).string(), rgba, width, height, error)) << error;
+        EXPECT_GT(width, 100) << (*it)[1].str();
+        EXPECT_TRUE(fs::exists(dir_ / fs::path((*it)[1].str()).replace_extension(".gp")));
+        ++images;
+    }
+    EXPECT_EQ(images, 5 * 2 + 1 + 2 + 5 + 2); // work-precision, Verlet start, stability, energy, collisions
+    EXPECT_NE(md.find("| compiler | g++"), std::string::npos);
+    EXPECT_NE(md.find("| commit | `"), std::string::npos);
+    for (const auto& e : fs::directory_iterator(dir_ / "plots"))
+        EXPECT_EQ(e.path().filename().string().front() == '.', false) << "left behind: " << e.path();
+}
+
+} // namespace
+} // namespace vbx
