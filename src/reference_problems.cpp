@@ -148,7 +148,7 @@ Suitability suitable_integrators(const ReferenceProblem& p) {
 // --- ProblemRun ----------------------------------------------------------------------------------
 
 ProblemRun::ProblemRun(const ReferenceProblem& problem, const IntegratorChoice& choice, double h)
-    : problem_(problem), h_(h) {
+    : h_(h) {
     settings_.method = choice.method;
     settings_.start = choice.start;
     settings_.velocity_forces = problem.velocity_forces;

@@ -74,7 +74,6 @@ public:
     Vec2 velocity();       // at the current time (reconstructed where the method has none)
 
 private:
-    const ReferenceProblem& problem_;
     std::unique_ptr<World> world_;
     IntegratorSettings settings_;
     double h_;

@@ -358,7 +358,7 @@ std::string collision_section(const ReportFolder& out, const Scene& pile, const 
                            series("collisions.csv", 1, "box2d", "$6 : NaN):" + y, "points pt 5 ps 1.5",
                                   "Box2D 2.4.1 (velocity iterations)"),
                            series("collisions.csv", 1, "box2d", "$6 : NaN):" + y + ":(strcol(13))",
-                                  "labels offset 0,-1 font ',8'", ""),
+                                  "labels left rotate by 30 offset 0.8,0.4 font ',8'", ""),
                            fmt::format("{} every ::1 using 1:{} with steps lw 2 lc rgb 'black' title 'Pareto front'",
                                        gp_string(front), col == 7 ? 2 : 3)}));
     };
@@ -373,16 +373,17 @@ std::string collision_section(const ReportFolder& out, const Scene& pile, const 
 
 void write_report(const ReportOptions& o) {
     const auto start = std::chrono::steady_clock::now();
-    const ReportFolder out(o.out_dir);
-    const Plan plan = plan_for(o.quick);
-    const BuildStamp stamp = build_stamp();
-
+    // Every scene is read before anything is written: a bad one leaves no folder behind.
     std::vector<ProblemResults> all;
     for (const char* name : kReferenceScenes) {
         ProblemResults pr{reference_problem(load_scene_file(o.scenes_dir + "/" + name + ".toml")), {}, {}, {}};
         pr.suit = suitable_integrators(pr.problem);
         all.push_back(std::move(pr));
     }
+    const Scene pile = load_scene_file(o.scenes_dir + "/pile_5k.toml");
+    const ReportFolder out(o.out_dir);
+    const Plan plan = plan_for(o.quick);
+    const BuildStamp stamp = build_stamp();
     std::string wp;
     for (ProblemResults& pr : all) wp += work_precision_section(out, pr, plan, o.progress);
     std::string orders = "problem,integrator,expected_order,fitted_order,points,h_min,h_max,note\n";
@@ -403,7 +404,6 @@ void write_report(const ReportOptions& o) {
     const std::string starts = verlet_start_section(out, all);
     const std::string stability = stability_section(out, all);
     const std::string energy = energy_section(out, all, plan, o.progress);
-    const Scene pile = load_scene_file(o.scenes_dir + "/pile_5k.toml");
     const std::string collisions = collision_section(out, pile, plan, o.progress);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -441,7 +441,10 @@ void write_report(const ReportOptions& o) {
     md += stability;
     md += fmt::format(
         "## Energy over long runs\n\n{} steps of each scene's own h, energy error against the closed "
-        "form (the damped spring's truth decays; staggered's parasitic root grows until the run stops).\n\n",
+        "form (the damped spring's truth decays; staggered's parasitic root grows until the run stops). On the "
+                      "projectile every method but Euler (and the slides' start) is exact in exact arithmetic, so what "
+                      "grows there is rounding, which scales with |x| (5e8 m after 10⁶ steps) and grows fastest in the "
+                      "two-step Verlet form, where each rounding of x becomes a velocity error.\n\n",
         plan.long_steps);
     md += energy;
     md += fmt::format(

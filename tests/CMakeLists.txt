@@ -27,9 +27,22 @@ foreach(name IN LISTS VERLETBOX_TESTS)
     VERLETBOX_EXE="$<TARGET_FILE:verletbox>"
     VERLETBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VERLETBOX_GOLDEN_OUT="${CMAKE_CURRENT_BINARY_DIR}/golden_out")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  if(name STREQUAL "test_report")
+    # Each case reads the one quick report made by the `report_quick` fixture below.
+    target_compile_definitions(${name} PRIVATE VERLETBOX_REPORT_QUICK_DIR="${CMAKE_CURRENT_BINARY_DIR}/report_quick")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED report_quick)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endif()
 endforeach()
+
+# `verletbox report --quick` as a user runs it, into a fresh folder, once per test run.
+add_test(NAME report_quick
+         COMMAND bash -c "rm -rf \"$1\" && \"$0\" report --quick --scenes \"$2\" --out \"$1\""
+                 $<TARGET_FILE:verletbox> ${CMAKE_CURRENT_BINARY_DIR}/report_quick ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(report_quick PROPERTIES FIXTURES_SETUP report_quick TIMEOUT 300)
 add_dependencies(test_cli verletbox)
+add_dependencies(test_report verletbox)
 
 # Every verletbox command shown in the README runs as shown.
 add_test(NAME readme_commands

@@ -26,14 +26,20 @@ struct Result {
     std::string out; // stdout and stderr together
 };
 
-Result run(const std::string& args) {
-    const std::string cmd = std::string(VERLETBOX_EXE) + " " + args + " 2>&1";
+Result run_command(const std::string& cmd) {
     FILE* p = popen(cmd.c_str(), "r");
     std::string out;
     char buf[4096];
     while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
     const int status = pclose(p);
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+Result run(const std::string& args) { return run_command(std::string(VERLETBOX_EXE) + " " + args + " 2>&1"); }
+
+/// The command with extra environment, e.g. "PATH=/nonexistent" (the executable's path is absolute).
+Result run_with_env(const std::string& env, const std::string& args) {
+    return run_command("env " + env + " " + std::string(VERLETBOX_EXE) + " " + args + " 2>&1");
 }
 
 std::string read(const fs::path& p) {
@@ -300,6 +306,22 @@ TEST_F(Cli, UsageErrorsExitTwo) {
     EXPECT_EQ(run("run " + vbx::test::scene_path("spring.toml") + " --duration -1").code, 2);
     EXPECT_EQ(run("run /nonexistent.toml").code, 2);
     EXPECT_EQ(run("--help").code, 0);
+}
+
+// `report` needs gnuplot for its plots: without it on PATH the command says so, exits 1 and
+// writes nothing; a missing reference scene is named (exit 2), again with nothing written.
+TEST_F(Cli, ReportRefusesWithoutGnuplotOrScenes) {
+    const fs::path out = dir_ / "report";
+    const Result no_gnuplot = run_with_env(
+        "PATH=/nonexistent", "report --quick --scenes " + std::string(VERLETBOX_SCENES_DIR) + " --out " + out.string());
+    EXPECT_EQ(no_gnuplot.code, 1) << no_gnuplot.out;
+    EXPECT_NE(no_gnuplot.out.find("gnuplot is not on PATH"), std::string::npos) << no_gnuplot.out;
+    EXPECT_FALSE(fs::exists(out));
+
+    const Result no_scenes = run("report --quick --scenes " + (dir_ / "none").string() + " --out " + out.string());
+    EXPECT_EQ(no_scenes.code, 2) << no_scenes.out;
+    EXPECT_NE(no_scenes.out.find("none/projectile.toml"), std::string::npos) << no_scenes.out;
+    EXPECT_FALSE(fs::exists(out));
 }
 
 } // namespace

@@ -1,4 +1,4 @@
-// `verletbox report --quick`, made once for the suite, read back from its CSVs: fitted orders
+// `verletbox report --quick`, made once for the test run, read back from its CSVs: fitted orders
 // against theory, stability limits against theory, and no run missing or hidden.
 #include <gtest/gtest.h>
 
@@ -6,13 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "png_io.h"
 #include "reference_problems.h"
@@ -67,16 +64,17 @@ const char* kProblems[] = {"projectile", "spring", "damped_spring", "pendulum_10
 
 class Report : public ::testing::Test {
 protected:
+    // CTest makes the report once (the `report_quick` fixture runs the binary); a test binary
+    // run on its own makes it here if that folder has none.
     static void SetUpTestSuite() {
-        dir_ = fs::temp_directory_path() / ("verletbox_report_" + std::to_string(::getpid()));
-        fs::remove_all(dir_);
+        dir_ = VERLETBOX_REPORT_QUICK_DIR;
+        if (fs::exists(dir_ / "index.md")) return;
         ReportOptions o;
         o.out_dir = dir_.string();
         o.scenes_dir = VERLETBOX_SCENES_DIR;
         o.quick = true;
         write_report(o);
     }
-    static void TearDownTestSuite() { fs::remove_all(dir_); }
     static Csv csv(const std::string& name) { return read_csv(dir_ / name); }
     static ReferenceProblem problem(const std::string& name) {
         return reference_problem(load_scene_file(test::scene_path(name + ".toml")));
@@ -190,7 +188,8 @@ TEST_F(Report, UnstableRowsArePresentAndMarked) {
 
 // The long runs against closed forms: Euler multiplies the spring's energy by (1 + h²ω²) per
 // step; Verlet's energy error (with its reconstructed v) oscillates with amplitude (hω)²/4;
-// staggered on the damped spring grows while the truth decays.
+// staggered on the damped spring grows while the truth decays; Euler's projectile is off by
+// exactly m|g|²ht/2.
 TEST_F(Report, LongEnergyRunsShowWhatTheoryPredicts) {
     const Csv e = csv("energy_runs.csv");
     std::map<std::string, std::size_t> at;
@@ -207,6 +206,13 @@ TEST_F(Report, LongEnergyRunsShowWhatTheoryPredicts) {
     EXPECT_NEAR(e.num(verlet, "max_energy_error"), x * x / 4.0, 0.01 * x * x / 4.0);
     EXPECT_EQ(e.rows[st].at("status"), "unstable");
     EXPECT_GT(e.num(st, "final_energy_error"), 1.0);
+    // Euler's projectile: v is exact, x lags by g h t/2, so E is off by m|g|²ht/2 exactly.
+    const ReferenceProblem proj = problem("projectile");
+    const std::size_t pe = at.at("projectile euler");
+    const double t = e.num(pe, "steps_done") * e.num(pe, "h"), g2 = dot(proj.projectile.g, proj.projectile.g);
+    const double e0 = proj.energy(proj.projectile.x0, proj.projectile.v0) / proj.mass;
+    // Rounding: the methods that are exact here end 1.3e-9 off on the same run; 1e-8 over that.
+    EXPECT_NEAR(e.num(pe, "final_energy_error"), g2 * e.num(pe, "h") * t / 2.0 / e0, 1e-8);
 }
 
 // MISSION §1: the slides' start delays a pendulum released from rest by h/2, so the period from
@@ -256,15 +262,16 @@ TEST_F(Report, IndexEmbedsRealPlotsAndIsStamped) {
     std::stringstream ss;
     ss << in.rdbuf();
     const std::string md = ss.str();
-    const std::regex image(R"(!\[[^\]]*\]\((plots/[a-z0-9_]+\.png)\))");
+    // Every "![…](plots/NAME.png)" (std::regex is avoided: g++ 12 warns inside it under ASan).
     int images = 0;
-    for (auto it = std::sregex_iterator(md.begin(), md.end(), image); it != std::sregex_iterator(); ++it) {
+    for (std::size_t at = md.find("](plots/"); at != std::string::npos; at = md.find("](plots/", at + 1)) {
+        const std::string png = md.substr(at + 2, md.find(')', at) - at - 2);
         std::vector<std::uint8_t> rgba;
         int width = 0, height = 0;
         std::string error;
-        EXPECT_TRUE(read_png((dir_ / (*it)[1].str()).string(), rgba, width, height, error)) << error;
-        EXPECT_GT(width, 100) << (*it)[1].str();
-        EXPECT_TRUE(fs::exists(dir_ / fs::path((*it)[1].str()).replace_extension(".gp")));
+        EXPECT_TRUE(read_png((dir_ / png).string(), rgba, width, height, error)) << png << ": " << error;
+        EXPECT_GT(width, 100) << png;
+        EXPECT_TRUE(fs::exists(dir_ / fs::path(png).replace_extension(".gp"))) << png;
         ++images;
     }
     EXPECT_EQ(images, 5 * 2 + 1 + 2 + 5 + 2); // work-precision, Verlet start, stability, energy, collisions
