@@ -242,10 +242,11 @@ std::string energy_section(const ReportFolder& out, const std::vector<ProblemRes
 // --- stability map ---------------------------------------------------------------------------------
 
 std::string stability_section(const ReportFolder& out, const std::vector<ProblemResults>& all) {
-    std::string csv = "problem,zeta,integrator,measured_h_omega,theory_h_omega,relative_difference,stable_again_from\n";
+    std::string csv = "problem,zeta,integrator,measured_h_omega,theory_h_omega,relative_difference,stable_again_from,"
+                      "plain_run_h_omega\n";
     std::string curve = "problem,zeta,integrator,h_omega,rho_measured,rho_theory\n";
     std::string md = "| problem | ζ | integrator | largest stable hω, measured | theory | difference | stable again "
-                     "from hω (up to 6) |\n|---|---|---|---|---|---|---|\n";
+                     "from hω (up to 6) | plain runs |\n|---|---|---|---|---|---|---|---|\n";
     std::string plots;
     for (const ProblemResults& pr : all) {
         const ReferenceProblem& p = pr.problem;
@@ -266,14 +267,15 @@ std::string stability_section(const ReportFolder& out, const std::vector<Problem
                     again = x;
                     break;
                 }
-            csv += fmt::format("{},{},{},{},{},{},{}\n", p.name, p.zeta, name, csv_number(measured), csv_number(theory),
-                               csv_number(rel), csv_number(again));
+            const double by_runs = run_stability_limit(c.method, p.zeta);
+            csv += fmt::format("{},{},{},{},{},{},{},{}\n", p.name, p.zeta, name, csv_number(measured),
+                               csv_number(theory), csv_number(rel), csv_number(again), csv_number(by_runs));
             md +=
-                fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.name, p.zeta, name,
+                fmt::format("| {} | {} | {} | {} | {} | {} | {} | {:.4f} |\n", p.name, p.zeta, name,
                             fmt::format("{:.6f}", measured), theory > 0.0 ? fmt::format("{:.6f}", theory) : "none (0)",
                             theory > 0.0 ? fmt::format("{:+.1e}", rel)
                                          : fmt::format("unstable for every hω ≥ {:.1e} (resolution)", measured),
-                            std::isnan(again) ? "" : fmt::format("{:.3f}", again));
+                            std::isnan(again) ? "" : fmt::format("{:.3f}", again), by_runs);
             for (int k = 1; k <= 400; ++k) {
                 const double x = 0.01 * k;
                 curve += fmt::format("{},{},{},{},{},{}\n", p.name, p.zeta, name, csv_number(x),
@@ -435,16 +437,19 @@ void write_report(const ReportOptions& o) {
     md += starts;
     md += "## Stability map\n\nThe spectral radius ρ of one step on d'' = -ω²d - 2ζωd', read off the real `step()` "
           "(the map of each method's memory, stepped from unit states) next to the one derived by hand from each "
-          "formula; a step is stable while ρ ≤ 1 + 1e-9. Staggered (the slides' \"método intercalado\") is neutrally "
+          "formula; a step is stable while ρ ≤ 1 + 1e-9. The last column finds the limit a second way, from plain runs "
+          "alone: the largest hω at which 20,000 steps from x = 1, v = 0.3 grow by less than 10× (resolution ρ - 1 ≈ "
+          "1.3e-4, so it lands just past the limit, and finds methods with no stable step unstable only above hω ≈ "
+          "0.02). Staggered (the slides' \"método intercalado\") is neutrally "
           "stable for pure oscillation only: with any damping its parasitic root has ρ > 1 at every h, so a long "
           "damped run grows as e^(+ζωt) while the truth decays (see the damped spring's energy run).\n\n";
     md += stability;
     md += fmt::format(
         "## Energy over long runs\n\n{} steps of each scene's own h, energy error against the closed "
         "form (the damped spring's truth decays; staggered's parasitic root grows until the run stops). On the "
-                      "projectile every method but Euler (and the slides' start) is exact in exact arithmetic, so what "
-                      "grows there is rounding, which scales with |x| (5e8 m after 10⁶ steps) and grows fastest in the "
-                      "two-step Verlet form, where each rounding of x becomes a velocity error.\n\n",
+        "projectile every method but Euler (and the slides' start) is exact in exact arithmetic, so what "
+        "grows there is rounding, which scales with |x| (5e8 m after 10⁶ steps) and grows fastest in the "
+        "two-step Verlet form, where each rounding of x becomes a velocity error.\n\n",
         plan.long_steps);
     md += energy;
     md += fmt::format(

@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <limits>
+#include <utility>
 #include <vector>
 
 namespace vbx {
@@ -52,6 +54,17 @@ struct LinearOscillator {
     }
 };
 
+/// The settings and system for `method` at hω on the oscillator with damping ratio ζ.
+/// verlet-viscous takes the damping as its δ = 2ζ·hω; the others see a velocity-dependent force.
+std::pair<IntegratorSettings, LinearOscillator> oscillator_setup(Method method, double h_omega, double zeta) {
+    const bool viscous = method == Method::verlet_viscous;
+    IntegratorSettings s;
+    s.method = method;
+    s.velocity_forces = zeta > 0.0 && !viscous;
+    s.delta = viscous ? 2.0 * zeta * h_omega : 0.0;
+    return {s, LinearOscillator{viscous ? 0.0 : 2.0 * zeta}};
+}
+
 /// The entries of IntegratorState that carry a method's memory from step to step.
 std::vector<std::vector<double>*> memory(Method m, IntegratorState& st) {
     switch (m) {
@@ -71,12 +84,7 @@ std::vector<std::vector<double>*> memory(Method m, IntegratorState& st) {
 } // namespace
 
 double measured_spectral_radius(Method method, double h_omega, double zeta) {
-    const bool viscous = method == Method::verlet_viscous;
-    IntegratorSettings s;
-    s.method = method;
-    s.velocity_forces = zeta > 0.0 && !viscous;
-    s.delta = viscous ? 2.0 * zeta * h_omega : 0.0;
-    const LinearOscillator sys{viscous ? 0.0 : 2.0 * zeta};
+    const auto [s, sys] = oscillator_setup(method, h_omega, zeta);
     const double h = h_omega;
 
     // Column j of the map: one step from the unit memory e_j, after the start (step ≥ 1).
@@ -143,6 +151,28 @@ double theory_spectral_radius(Method method, double X, double zeta) {
     }
     }
     return 0.0;
+}
+
+double run_growth(Method method, double h_omega, double zeta, int steps) {
+    const auto [s, sys] = oscillator_setup(method, h_omega, zeta);
+    IntegratorState st(1);
+    st.x[0] = 1.0;
+    st.v[0] = 0.3;
+    const int window = steps / 10;
+    double first = 0.0, last = 0.0;
+    for (int k = 0; k < steps; ++k) {
+        step(s, h_omega, sys, st);
+        const double x = std::abs(st.x[0]);
+        if (!std::isfinite(x)) return std::numeric_limits<double>::infinity();
+        if (k < window) first = std::max(first, x);
+        if (k >= steps - window) last = std::max(last, x);
+    }
+    return last / first;
+}
+
+double run_stability_limit(Method method, double zeta, int steps) {
+    return largest_stable_h_omega([&](double x) { return run_growth(method, x, zeta, steps) < 10.0 ? 1.0 : 2.0; },
+                                  0.02);
 }
 
 double measured_stability_limit(Method method, double zeta) {

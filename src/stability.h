@@ -31,6 +31,16 @@ double theory_spectral_radius(Method method, double h_omega, double zeta);
 template <class Rho>
 double largest_stable_h_omega(Rho&& rho, double scan_step = 0.005, double max = 6.0);
 
+/// The plain-run check of the same thing: `steps` steps of step() on the oscillator (ω = 1)
+/// from x = 1, v = 0.3, so both roots of a two-step method are excited. Returns the largest |x|
+/// over the last tenth of the run over the largest over the first tenth (∞ on overflow).
+double run_growth(Method method, double h_omega, double zeta, int steps = 20000);
+/// Largest hω whose plain run grows by less than 10×, scanned in steps of 0.02 and bisected.
+/// Its resolution is a growth per step ρ - 1 ≈ ln 10 / (0.9 steps) = 1.3e-4 at 20,000 steps: it
+/// lands just past the true limit (Euler damped 0.4007), and finds Euler undamped unstable only
+/// above hω ≈ 0.015.
+double run_stability_limit(Method method, double zeta, int steps = 20000);
+
 /// The same for each side, with the closed forms where they exist (MISSION §1): undamped,
 /// Verlet/leapfrog/velocity Verlet/staggered 2, RK4 2√2, Euler 0; damped, Euler 2ζ,
 /// verlet-backward and verlet-viscous 2(√(1+ζ²) - ζ), staggered 0 (its parasitic root).

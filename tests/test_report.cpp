@@ -117,16 +117,22 @@ TEST_F(Report, FittedOrdersMatchTheory) {
 }
 
 // Measured stability limits within 2% of theory; "none" (theory 0) found unstable down to 1e-4.
+// The same for the limits found by plain runs.
 TEST_F(Report, StabilityLimitsWithinTwoPercentOfTheory) {
     const Csv s = csv("stability.csv");
     ASSERT_EQ(s.rows.size(), 13u); // 6 methods on the harmonic spring, 7 on the damped one
     for (std::size_t i = 0; i < s.rows.size(); ++i) {
         const double theory = s.num(i, "theory_h_omega"), measured = s.num(i, "measured_h_omega");
         const std::string what = s.rows[i].at("problem") + " " + s.rows[i].at("integrator");
-        if (theory == 0.0)
+        // The plain-run column: within 2% too, or under 0.02 (its resolution) where theory is 0.
+        const double by_runs = s.num(i, "plain_run_h_omega");
+        if (theory == 0.0) {
             EXPECT_LT(measured, 1e-4) << what;
-        else
+            EXPECT_LT(by_runs, 0.02) << what;
+        } else {
             EXPECT_NEAR(measured, theory, 0.02 * theory) << what;
+            EXPECT_NEAR(by_runs, theory, 0.02 * theory) << what;
+        }
     }
 }
 

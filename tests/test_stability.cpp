@@ -72,33 +72,20 @@ TEST(Stability, LimitsMatchTheory) {
 // The limit means what it says on a plain run: 20,000 steps of step() on the oscillator from
 // x = 1, v = 0.3 (both modes excited) at 2% under the limit stay bounded; at 2% over they grow
 // by more than 10³ (the slowest growth here is Euler damped at hω = 0.408: ρ = 1.0016, which
-// reaches 10³ in ~4,300 steps).
+// reaches 10³ in ~4,300 steps). And the limit found by such runs alone is within 2% of theory
+// (no stable step: under 0.02, the runs' resolution).
 TEST(Stability, LongRunsAgreeWithTheLimit) {
-    auto growth = [](const Case& c, double x) {
-        test::Oscillator osc{1.0, c.method == Method::verlet_viscous ? 0.0 : c.zeta};
-        IntegratorSettings s;
-        s.method = c.method;
-        s.velocity_forces = c.zeta > 0.0 && c.method != Method::verlet_viscous;
-        s.delta = c.method == Method::verlet_viscous ? 2.0 * c.zeta * x : 0.0;
-        IntegratorState st(1);
-        st.x[0] = 1.0;
-        st.v[0] = 0.3;
-        double first = 0.0, last = 0.0;
-        for (int k = 0; k < 20000; ++k) {
-            step(s, x, osc, st);
-            (k < 1000 ? first : last) = std::max(k < 1000 ? first : last, std::abs(st.x[0]));
-            if (!std::isfinite(st.x[0])) return std::numeric_limits<double>::infinity();
-        }
-        return last / first;
-    };
     for (const Case& c : cases()) {
         const double limit = theory_stability_limit(c.method, c.zeta);
+        const std::string what = std::string(method_name(c.method)) + " zeta " + std::to_string(c.zeta);
         if (limit == 0.0) {
-            EXPECT_GT(growth(c, 0.05), 1e3) << method_name(c.method) << " zeta " << c.zeta;
+            EXPECT_GT(run_growth(c.method, 0.05, c.zeta), 1e3) << what;
+            EXPECT_LT(run_stability_limit(c.method, c.zeta), 0.02) << what;
             continue;
         }
-        EXPECT_LT(growth(c, 0.98 * limit), 10.0) << method_name(c.method) << " zeta " << c.zeta;
-        EXPECT_GT(growth(c, 1.02 * limit), 1e3) << method_name(c.method) << " zeta " << c.zeta;
+        EXPECT_LT(run_growth(c.method, 0.98 * limit, c.zeta), 10.0) << what;
+        EXPECT_GT(run_growth(c.method, 1.02 * limit, c.zeta), 1e3) << what;
+        EXPECT_NEAR(run_stability_limit(c.method, c.zeta), limit, 0.02 * limit) << what;
     }
 }
 
