@@ -1,0 +1,23 @@
+# Run from the report folder: gnuplot plots/wp_h_projectile.gp
+set terminal pngcairo noenhanced size 1000,600 font ",11"
+set output "plots/wp_h_projectile.png"
+set datafile separator ","
+set logscale xy
+set format x "1e%T"
+set format y "1e%T"
+set key outside right top
+set grid
+set title "projectile: max error over the run against h"
+set xlabel "h (s)"
+set ylabel "max error (m)"
+plot "wp_projectile.csv" every ::1 using (strcol(2) eq "euler" ? $3 : NaN):8 with linespoints title "euler (p = 1.00)", \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet" ? $3 : NaN):8 with linespoints title "verlet (exact to rounding)", \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet-slides-start" ? $3 : NaN):8 with linespoints title "verlet-slides-start (p = 1.00)", \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "leapfrog" ? $3 : NaN):8 with linespoints title "leapfrog (exact to rounding)", \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "staggered" ? $3 : NaN):8 with linespoints title "staggered (exact to rounding)", \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "rk4" ? $3 : NaN):8 with linespoints title "rk4 (exact to rounding)", \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $3 : NaN):8 with linespoints title "velocity-verlet (exact to rounding)", \
+     "wp_projectile.csv" every ::1 using (strcol(6) eq "unstable" ? $3 : NaN):8 with points pt 6 ps 2 lc rgb 'black' title "unstable (ρ > 1)", \
+     "wp_projectile.csv" every ::1 using (strcol(6) eq "diverged" ? $3 : NaN):(1e3) with points pt 2 ps 2 lc rgb 'red' title "diverged (drawn at 1e3)"
+
+unset output

@@ -1,0 +1,22 @@
+# Run from the report folder: gnuplot plots/wp_time_damped_spring.gp
+set terminal pngcairo noenhanced size 1000,600 font ",11"
+set output "plots/wp_time_damped_spring.png"
+set datafile separator ","
+set logscale xy
+set format x "1e%T"
+set format y "1e%T"
+set key outside right top
+set grid
+set title "damped_spring: work-precision"
+set xlabel "wall time of the run (s, minimum of 5 repeats)"
+set ylabel "max error (m)"
+plot "wp_damped_spring.csv" every ::1 using (strcol(2) eq "euler" ? $11 : NaN):8 with linespoints title "euler", \
+     "wp_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-backward" ? $11 : NaN):8 with linespoints title "verlet-backward", \
+     "wp_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc" ? $11 : NaN):8 with linespoints title "verlet-pc", \
+     "wp_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc-slides-start" ? $11 : NaN):8 with linespoints title "verlet-pc-slides-start", \
+     "wp_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-viscous" ? $11 : NaN):8 with linespoints title "verlet-viscous", \
+     "wp_damped_spring.csv" every ::1 using (strcol(2) eq "staggered" ? $11 : NaN):8 with linespoints title "staggered", \
+     "wp_damped_spring.csv" every ::1 using (strcol(2) eq "rk4" ? $11 : NaN):8 with linespoints title "rk4", \
+     "wp_damped_spring.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $11 : NaN):8 with linespoints title "velocity-verlet"
+
+unset output
