@@ -137,8 +137,13 @@ std::string work_precision_section(const ReportFolder& out, ProblemResults& pr, 
     for (const IntegratorChoice& c : pr.suit.run) {
         const OrderFit& f = pr.fits[c.label];
         const WorkPrecisionRow* r = row_at(pr.rows, c.label, kTableH);
+        // A fit more than 0.1 from theory is flagged, not hidden: its range is not yet asymptotic
+        // (or already at rounding) for that problem.
+        const bool off = f.order && std::abs(*f.order - expected_order(c)) > 0.1;
         const std::string fitted =
-            f.order ? fmt::format("{:.3f} ({:.3g}–{:.3g} s)", *f.order, f.h_min, f.h_max) : f.note;
+            f.order ? fmt::format("{:.3f} ({:.3g}–{:.3g} s){}", *f.order, f.h_min, f.h_max,
+                                  off ? " **more than 0.1 from theory: not asymptotic in this h range**" : "")
+                    : f.note;
         md += fmt::format("| {} | {} | {} | {} | {} | {} | {} µs |\n", c.label, expected_order(c), fitted,
                           md_number(r->max_error), md_number(r->max_energy_error), r->force_evals,
                           md_number(1e6 * r->wall_seconds));
@@ -421,7 +426,7 @@ void write_report(const ReportOptions& o) {
                           seconds));
     md += fmt::format(
         "## Work–precision\n\nEach problem is a scene in `scenes/`, run through the same code as `verletbox run`, "
-        "for every integrator that suits it, over h = 2, 1, … 2^-{} s ({} steps sizes). Error is against the closed "
+        "for every integrator that suits it, over h = 2, 1, … 2^-{} s ({} step sizes). Error is against the closed "
         "form at every step; work is force evaluations and the minimum wall time of {} repeats of the stepping alone. "
         "A row is `unstable` when the step's spectral radius ρ exceeds 1 at that hω (its error grows without bound on "
         "a long enough run) and `diverged` when the state ran away and the run stopped; both stay in the CSVs and the "
