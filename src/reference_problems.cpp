@@ -147,8 +147,7 @@ Suitability suitable_integrators(const ReferenceProblem& p) {
 
 // --- ProblemRun ----------------------------------------------------------------------------------
 
-ProblemRun::ProblemRun(const ReferenceProblem& problem, const IntegratorChoice& choice, double h)
-    : h_(h) {
+ProblemRun::ProblemRun(const ReferenceProblem& problem, const IntegratorChoice& choice, double h) : h_(h) {
     settings_.method = choice.method;
     settings_.start = choice.start;
     settings_.velocity_forces = problem.velocity_forces;
