@@ -27,6 +27,22 @@ RunStatus linear_status(const ReferenceProblem& p, const IntegratorChoice& c, do
                                                                                                : RunStatus::ok;
 }
 
+/// A run's errors against the truth at its current time: position (m or rad), and energy
+/// relative to the initial energy's size e0.
+struct StepErrors {
+    double position, energy;
+};
+StepErrors errors_now(const ReferenceProblem& p, ProblemRun& run, double e0) {
+    const ExactPoint truth = p.exact(run.time());
+    return {length(run.position() - truth.q),
+            std::abs(p.energy(run.position(), run.velocity()) - p.energy(truth.q, truth.v)) / e0};
+}
+
+double initial_energy_size(const ReferenceProblem& p) {
+    const ExactPoint start = p.exact(0.0);
+    return std::abs(p.energy(start.q, start.v));
+}
+
 } // namespace
 
 std::string_view run_status_name(RunStatus s) {
@@ -49,22 +65,16 @@ WorkPrecisionRow measure_work_precision(const ReferenceProblem& p, const Integra
     const std::int64_t n = steps_for(p, h);
 
     ProblemRun run(p, c, h);
-    const double e0 = std::abs(p.energy(p.exact(0.0).q, p.exact(0.0).v));
-    auto errors_now = [&](double& pos, double& energy) {
-        const ExactPoint truth = p.exact(run.time());
-        pos = length(run.position() - truth.q);
-        energy = std::abs(p.energy(run.position(), run.velocity()) - p.energy(truth.q, truth.v)) / e0;
-    };
+    const double e0 = initial_energy_size(p);
     try {
         for (std::int64_t k = 0; k < n; ++k) {
             run.step();
-            double pos, energy;
-            errors_now(pos, energy);
+            const StepErrors err = errors_now(p, run, e0);
             // NaN compares false: a non-finite error would be lost by max, so it ends the run.
-            if (!std::isfinite(pos) || !std::isfinite(energy)) throw RunError("non-finite error");
-            r.max_error = std::max(r.max_error, pos);
-            r.max_energy_error = std::max(r.max_energy_error, energy);
-            r.final_error = pos;
+            if (!std::isfinite(err.position) || !std::isfinite(err.energy)) throw RunError("non-finite error");
+            r.max_error = std::max(r.max_error, err.position);
+            r.max_energy_error = std::max(r.max_energy_error, err.energy);
+            r.final_error = err.position;
         }
         r.steps = n;
     } catch (const RunError&) {
@@ -147,7 +157,7 @@ EnergyRun long_energy_run(const ReferenceProblem& p, const IntegratorChoice& c, 
     e.steps_asked = steps;
     e.status = linear_status(p, c, h);
     ProblemRun run(p, c, h);
-    const double e0 = std::abs(p.energy(p.exact(0.0).q, p.exact(0.0).v));
+    const double e0 = initial_energy_size(p);
     // Sample ends n_j = steps^(j/samples), rounded and made strictly increasing.
     std::int64_t next_sample = 1;
     int j = 0;
@@ -155,8 +165,7 @@ EnergyRun long_energy_run(const ReferenceProblem& p, const IntegratorChoice& c, 
     try {
         for (std::int64_t k = 1; k <= steps; ++k) {
             run.step();
-            const ExactPoint truth = p.exact(run.time());
-            const double err = std::abs(p.energy(run.position(), run.velocity()) - p.energy(truth.q, truth.v)) / e0;
+            const double err = errors_now(p, run, e0).energy;
             if (!std::isfinite(err)) throw RunError("non-finite energy");
             window_max = std::max(window_max, err);
             e.steps_done = k;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "exact.h"
 #include "fit.h"
 #include "integrators.h"
 
@@ -18,18 +19,10 @@ struct Oscillator {
         for (std::size_t i = 0; i < x.size(); ++i)
             a[i] = -omega * omega * x[i] - (v.empty() ? 0.0 : 2.0 * zeta * omega * v[i]);
     }
-    /// Closed-form x(t) from x0, v0 for under-, critically and over-damped cases.
+    /// Closed-form x(t) from x0, v0 for under-, critically and over-damped cases (exact.h's,
+    /// itself checked against the equation in test_exact.cpp).
     double exact(double x0, double v0, double t) const {
-        const double w = omega, z = zeta;
-        if (z < 1.0) {
-            const double wd = w * std::sqrt(1.0 - z * z);
-            return std::exp(-z * w * t) * (x0 * std::cos(wd * t) + (v0 + z * w * x0) / wd * std::sin(wd * t));
-        }
-        if (z == 1.0) return std::exp(-w * t) * (x0 + (v0 + w * x0) * t);
-        const double s = std::sqrt(z * z - 1.0);
-        const double r1 = -w * (z - s), r2 = -w * (z + s);
-        const double c2 = (v0 - r1 * x0) / (r2 - r1), c1 = x0 - c2;
-        return c1 * std::exp(r1 * t) + c2 * std::exp(r2 * t);
+        return OscillatorExact{{}, {x0, 0.0}, {v0, 0.0}, omega, zeta}.at(t).q.x;
     }
 };
 
