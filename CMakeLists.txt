@@ -10,6 +10,7 @@ option(VERLETBOX_WERROR "Treat warnings as errors" OFF)
 option(VERLETBOX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VERLETBOX_TESTS "Build the test suite" ON)
 option(VERLETBOX_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(VERLETBOX_FUZZ "Build the libFuzzer harnesses (clang; ASan + UBSan; toml++ from its headers)" OFF)
 
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
@@ -33,6 +34,22 @@ target_compile_options(verletbox_flags INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -ffp-contract=off
   $<$<BOOL:${VERLETBOX_WERROR}>:-Werror>)
+if(VERLETBOX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VERLETBOX_FUZZ needs clang (the fuzz preset sets it)")
+  endif()
+  # Every source instrumented for coverage and checked by ASan and UBSan; toml++ compiled from
+  # its headers into our code, so the parser is instrumented too (the shared library is not).
+  target_compile_options(verletbox_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                   -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(verletbox_flags INTERFACE -fsanitize=address,undefined)
+  add_library(verletbox_toml INTERFACE)
+  target_include_directories(verletbox_toml INTERFACE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_definitions(verletbox_toml INTERFACE TOML_HEADER_ONLY=1)
+else()
+  add_library(verletbox_toml INTERFACE)
+  target_link_libraries(verletbox_toml INTERFACE tomlplusplus::tomlplusplus)
+endif()
 if(VERLETBOX_SANITIZE)
   target_compile_options(verletbox_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                    -fno-sanitize-recover=undefined)
@@ -54,6 +71,7 @@ add_library(verletbox_lib STATIC
   src/grid.cpp
   src/image_diff.cpp
   src/integrators.cpp
+  src/output_paths.cpp
   src/pendulum.cpp
   src/png_io.cpp
   src/png_stb_default.cpp
@@ -65,6 +83,7 @@ add_library(verletbox_lib STATIC
   src/render_gl.cpp
   src/scene_fields.cpp
   src/scene_load.cpp
+  src/scene_text.cpp
   src/simulation.cpp
   src/stability.cpp
   src/thread_pool.cpp
@@ -72,7 +91,7 @@ add_library(verletbox_lib STATIC
   src/world.cpp
 )
 target_include_directories(verletbox_lib PUBLIC src)
-target_link_libraries(verletbox_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt
+target_link_libraries(verletbox_lib PUBLIC verletbox_toml fmt::fmt
                                      PRIVATE verletbox_flags PkgConfig::OSMESA ZLIB::ZLIB stb_headers Threads::Threads box2d::box2d)
 
 # The report stamps the flags it was built with and the commit of this source tree.
@@ -92,6 +111,14 @@ if(VERLETBOX_BENCHMARKS)
   add_executable(micro_benchmarks bench/micro_benchmarks.cpp)
   target_link_libraries(micro_benchmarks PRIVATE verletbox_lib verletbox_flags benchmark::benchmark)
   target_compile_definitions(micro_benchmarks PRIVATE VERLETBOX_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+endif()
+
+if(VERLETBOX_FUZZ)
+  foreach(name fuzz_scene fuzz_png)
+    add_executable(${name} fuzz/${name}.cpp)
+    target_link_libraries(${name} PRIVATE verletbox_lib verletbox_flags)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 if(VERLETBOX_TESTS)

@@ -36,6 +36,14 @@ double fastest_travel_per_radius(const Scene& s) {
     return worst;
 }
 
+namespace {
+// The files `run` writes when no flag overrides them ([output], resolved against the scene).
+void add_outputs(const Scene& s, std::vector<std::string>& out) {
+    if (!s.output.state_csv.empty()) out.push_back("output: state CSV -> " + s.output.state_csv);
+    if (!s.output.summary_json.empty()) out.push_back("output: summary JSON -> " + s.output.summary_json);
+}
+} // namespace
+
 std::vector<std::string> describe(const Scene& s) {
     std::vector<std::string> out;
     const IntegratorSettings& in = s.integrator;
@@ -54,6 +62,7 @@ std::vector<std::string> describe(const Scene& s) {
                                   "w0 = {:g} rad/s",
                                   p.length, p.g, p.theta0 * 180.0 / std::numbers::pi, p.omega0));
         out.push_back("velocity needed by forces: no");
+        add_outputs(s, out);
         return out;
     }
     const auto statics = std::count_if(s.particles.begin(), s.particles.end(), [](auto& p) { return p.fixed; });
@@ -78,6 +87,7 @@ std::vector<std::string> describe(const Scene& s) {
     } else {
         out.push_back("collisions: none");
     }
+    add_outputs(s, out);
     return out;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// The two ways a run refuses to go on: a scene that is wrong, and a state that went bad.
+// The ways a command refuses to go on: a scene that is wrong, a request that is wrong (flags,
+// paths, inputs past their limits), and a state that went bad.
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +19,13 @@ public:
 private:
     std::string key_;
     int line_;
+};
+
+/// A request refused before any work: a flag out of range, an output that would overwrite an
+/// input or another output, an input past its size limit. Exit code 2.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
 };
 
 /// The simulation produced a non-finite value (step and particle named). Exit code 3.

@@ -144,13 +144,11 @@ DiffResult diff_images(const Rgba8Image& a, const Rgba8Image& b, const DiffOptio
                 if (diff) paint_grey(a.rgba.data(), pos, o.alpha, *diff);
                 continue;
             }
-            for (int c = 0; c < 3; ++c) {
+            for (int c = 0; c < 4; ++c) { // alpha too: pixels that differ only in it are not "identical"
                 const int d = std::abs(static_cast<int>(a.rgba[pos + c]) - static_cast<int>(b.rgba[pos + c]));
                 r.max_channel_delta = std::max(r.max_channel_delta, d);
                 squared_error += static_cast<double>(d) * d;
             }
-            r.max_channel_delta =
-                std::max(r.max_channel_delta, std::abs(static_cast<int>(a.rgba[pos + 3]) - b.rgba[pos + 3]));
             const double delta = colour_delta(a.rgba.data(), b.rgba.data(), pos, pos, false);
             if (std::abs(delta) > max_delta) {
                 const bool aa = antialiased(va, vb, x, y) || antialiased(vb, va, x, y);
@@ -166,7 +164,7 @@ DiffResult diff_images(const Rgba8Image& a, const Rgba8Image& b, const DiffOptio
             }
         }
     r.ratio = compared ? static_cast<double>(r.mismatched) / static_cast<double>(compared) : 0.0;
-    const double mse = compared ? squared_error / (3.0 * static_cast<double>(compared)) : 0.0;
+    const double mse = compared ? squared_error / (4.0 * static_cast<double>(compared)) : 0.0;
     r.psnr = mse == 0.0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / mse);
     return r;
 }

@@ -29,7 +29,7 @@ struct DiffResult {
     std::int64_t ignored = 0;     // under the mask
     double ratio = 0.0;           // mismatched / compared pixels
     int max_channel_delta = 0;    // largest |A - B| over all channels of compared pixels
-    double psnr = 0.0;            // dB over RGB of compared pixels; +inf when identical
+    double psnr = 0.0;            // dB over RGBA of compared pixels; +inf only when every byte is equal
 };
 
 /// Compare A and B (same size). Writes the diff image to `diff` when given.

@@ -1,8 +1,14 @@
 #include "png_io.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <zlib.h>
 
@@ -76,9 +82,52 @@ void write_file_atomic(const std::string& path, const std::vector<std::uint8_t>&
     file.commit();
 }
 
-bool read_png(const std::string& path, std::vector<std::uint8_t>& rgba, int& width, int& height, std::string& error) {
+namespace {
+
+std::uint32_t be32(const std::uint8_t* p) {
+    return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3];
+}
+
+void put_be32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
+}
+
+/// Where the palette chunk of a palette image with fewer than 256 entries is: its offset and
+/// data length; {0, 0} for any other PNG (or one too broken to say, which stb then refuses).
+std::pair<std::size_t, std::size_t> short_palette(const std::uint8_t* data, std::size_t size) {
+    static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (size < 8 || std::memcmp(data, kSignature, 8) != 0) return {0, 0};
+    int colour_type = -1;
+    for (std::size_t pos = 8; pos + 12 <= size;) {
+        const std::size_t len = be32(data + pos);
+        if (len > size - pos - 12) break;
+        const std::uint8_t* type = data + pos + 4;
+        if (std::memcmp(type, "IHDR", 4) == 0 && len >= 10) colour_type = data[pos + 8 + 9];
+        if (std::memcmp(type, "PLTE", 4) == 0)
+            return colour_type == 3 && len % 3 == 0 && len < 768 ? std::pair{pos, len} : std::pair{std::size_t{0}, len};
+        if (std::memcmp(type, "IDAT", 4) == 0) break;
+        pos += 12 + len;
+    }
+    return {0, 0};
+}
+
+/// The PNG with its palette padded to 256 entries of one grey `fill`, CRC included.
+std::vector<std::uint8_t> padded_palette(const std::uint8_t* data, std::size_t size, std::size_t pos, std::size_t len,
+                                         std::uint8_t fill) {
+    std::vector<std::uint8_t> out(data, data + pos);
+    put_be32(out, 768);
+    const std::size_t chunk = out.size();
+    out.insert(out.end(), data + pos + 4, data + pos + 8 + len); // "PLTE" and the entries
+    out.resize(chunk + 4 + 768, fill);
+    put_be32(out, static_cast<std::uint32_t>(crc32(0, out.data() + chunk, 4 + 768)));
+    out.insert(out.end(), data + pos + 12 + len, data + size);
+    return out;
+}
+
+bool stb_decode(const std::uint8_t* data, std::size_t size, std::vector<std::uint8_t>& rgba, int& width, int& height,
+                std::string& error) {
     int channels = 0;
-    unsigned char* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
+    unsigned char* pixels = stbi_load_from_memory(data, static_cast<int>(size), &width, &height, &channels, 4);
     if (!pixels) {
         error = stbi_failure_reason() ? stbi_failure_reason() : "unreadable";
         return false;
@@ -86,6 +135,77 @@ bool read_png(const std::string& path, std::vector<std::uint8_t>& rgba, int& wid
     rgba.assign(pixels, pixels + static_cast<std::size_t>(width) * height * 4);
     stbi_image_free(pixels);
     return true;
+}
+
+} // namespace
+
+bool decode_png(const std::uint8_t* data, std::size_t size, std::vector<std::uint8_t>& rgba, int& width, int& height,
+                std::string& error, const PngLimits& limits) {
+    if (size > limits.max_bytes || size > static_cast<std::size_t>(INT32_MAX)) {
+        error = "the file is larger than " + std::to_string(limits.max_bytes) + " bytes";
+        return false;
+    }
+    int channels = 0;
+    if (!stbi_info_from_memory(data, static_cast<int>(size), &width, &height, &channels)) {
+        error = stbi_failure_reason() ? stbi_failure_reason() : "not a PNG";
+        return false;
+    }
+    const std::int64_t pixels = std::int64_t{width} * height;
+    if (pixels > limits.max_pixels) {
+        error = std::to_string(width) + " x " + std::to_string(height) + " = " + std::to_string(pixels) +
+                " pixels, more than the limit of " + std::to_string(limits.max_pixels) + " (--max-pixels raises it)";
+        return false;
+    }
+    // A palette shorter than 256 entries: an index past it is read by stb from uninitialised
+    // memory. Decoded twice with the missing entries black, then white: any pixel that differs
+    // used an index past the palette.
+    if (const auto [pos, len] = short_palette(data, size); pos != 0) {
+        const std::vector<std::uint8_t> black = padded_palette(data, size, pos, len, 0x00);
+        const std::vector<std::uint8_t> white = padded_palette(data, size, pos, len, 0xff);
+        std::vector<std::uint8_t> other;
+        if (!stb_decode(black.data(), black.size(), rgba, width, height, error) ||
+            !stb_decode(white.data(), white.size(), other, width, height, error))
+            return false;
+        if (other != rgba) {
+            error = "a pixel's palette index is past the palette's " + std::to_string(len / 3) + " entries";
+            return false;
+        }
+        return true;
+    }
+    return stb_decode(data, size, rgba, width, height, error);
+}
+
+bool read_png(const std::string& path, std::vector<std::uint8_t>& rgba, int& width, int& height, std::string& error,
+              const PngLimits& limits) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        error = std::strerror(errno);
+        return false;
+    }
+    std::vector<std::uint8_t> bytes;
+    struct stat st {};
+    bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+    if (!ok) error = "not a regular file";
+    if (ok && static_cast<std::size_t>(st.st_size) > limits.max_bytes) {
+        error = "the file is larger than " + std::to_string(limits.max_bytes) + " bytes";
+        ok = false;
+    }
+    if (ok) {
+        bytes.resize(static_cast<std::size_t>(st.st_size));
+        std::size_t got = 0;
+        while (ok && got < bytes.size()) {
+            const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) {
+                error = n == 0 ? "the file shrank while read" : std::strerror(errno);
+                ok = false;
+            } else {
+                got += static_cast<std::size_t>(n);
+            }
+        }
+    }
+    ::close(fd);
+    return ok && decode_png(bytes.data(), bytes.size(), rgba, width, height, error, limits);
 }
 
 } // namespace vbx

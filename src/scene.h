@@ -25,7 +25,7 @@ struct ParticleDef {
 
 enum class ColorMode { particle, speed, group };
 
-/// How frames will look. Rendering itself is not part of this version; the block is validated.
+/// How frames will look.
 struct RenderDef {
     int width = 800, height = 800;       // pixels
     std::uint32_t background = 0x101018; // 0xRRGGBB
@@ -40,7 +40,8 @@ struct Box2dDef {
     bool continuous = true; // Box2D's continuous collision (time of impact) against static bodies
 };
 
-/// Where `run` writes when no flag says otherwise; paths relative to the current directory.
+/// Where `run` writes when no flag says otherwise. Given relative to the scene file's folder
+/// (absolute paths and ".." refused); stored resolved against it.
 struct OutputDef {
     std::string state_csv;    // empty: none
     std::string summary_json; // empty: none

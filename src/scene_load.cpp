@@ -1,15 +1,15 @@
 #include "scene_load.h"
 
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 #include <numbers>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "errors.h"
 #include "rng.h"
 #include "scene_fields.h"
+#include "scene_text.h"
 
 namespace vbx {
 
@@ -315,11 +315,23 @@ void read_box2d(Fields& top, Scene& s) {
     f->finish();
 }
 
+// An [output] path: relative to the scene file's folder, and inside it (no absolute path, no
+// ".."), so a scene cannot name a file elsewhere on the user's machine.
+std::string output_path(Fields& f, std::string_view key, const std::string& scene_name) {
+    const std::string given = f.string(key, "");
+    if (given.empty()) return given;
+    const std::filesystem::path p(given);
+    if (p.is_absolute()) f.fail(key, fmt::format("'{}' is absolute; [output] paths are relative to the scene", given));
+    for (const auto& part : p)
+        if (part == "..") f.fail(key, fmt::format("'{}' leaves the scene's folder ('..')", given));
+    return (std::filesystem::path(scene_name).parent_path() / p).lexically_normal().string();
+}
+
 void read_output(Fields& top, Scene& s) {
     auto f = top.table("output");
     if (!f) return;
-    s.output.state_csv = f->string("state_csv", "");
-    s.output.summary_json = f->string("summary_json", "");
+    s.output.state_csv = output_path(*f, "state_csv", s.source);
+    s.output.summary_json = output_path(*f, "summary_json", s.source);
     f->finish();
 }
 
@@ -363,6 +375,7 @@ std::string_view color_mode_name(ColorMode c) {
 }
 
 Scene load_scene_string(std::string_view text, const std::string& name) {
+    guard_toml_text(text, name);
     try {
         const toml::table root = toml::parse(text, name);
         return read_scene(root, name);
@@ -373,12 +386,16 @@ Scene load_scene_string(std::string_view text, const std::string& name) {
     }
 }
 
-Scene load_scene_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SceneError(path, 0, 0, "(file)", "cannot open the scene file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return load_scene_string(text.str(), path);
+std::int64_t steps_for_time(const Scene& s, double seconds, const std::string& flag, bool positive) {
+    if (!std::isfinite(seconds) || seconds < 0.0 || (positive && seconds == 0.0) || seconds > 1e9)
+        throw UsageError(
+            fmt::format("{} {}: must be a finite number of seconds in {}0, 1e9]", flag, seconds, positive ? "(" : "["));
+    if (seconds / s.h > static_cast<double>(kMaxSteps))
+        throw UsageError(fmt::format("{} {}: {:.3g} steps at h = {:g} s; the limit is {:.0e}", flag, seconds,
+                                     seconds / s.h, s.h, static_cast<double>(kMaxSteps)));
+    return std::llround(seconds / s.h);
 }
+
+Scene load_scene_file(const std::string& path) { return load_scene_string(read_scene_text(path), path); }
 
 } // namespace vbx

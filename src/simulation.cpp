@@ -15,6 +15,7 @@
 #include "pendulum.h"
 #include "png_io.h"
 #include "render_gl.h"
+#include "scene_load.h"
 #include "world.h"
 
 namespace vbx {
@@ -139,7 +140,7 @@ void collect_frames(FrameOutput* frames, double simulate, RunSummary& r) {
 }
 
 std::int64_t total_steps(const Scene& s, const RunOptions& o) {
-    return o.duration ? std::max<std::int64_t>(1, std::llround(*o.duration / s.h)) : s.steps();
+    return o.duration ? std::max<std::int64_t>(1, steps_for_time(s, *o.duration, "duration", true)) : s.steps();
 }
 
 RunSummary run_world(const Scene& s, const RunOptions& o) {
@@ -155,6 +156,7 @@ RunSummary run_world(const Scene& s, const RunOptions& o) {
         for (std::size_t i = 0; i < world.size(); ++i)
             out << fmt::format("{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g}\n", world.time(), i, x[2 * i], x[2 * i + 1],
                                v[2 * i], v[2 * i + 1]);
+        csv->check(); // a full disk stops the run at the frame it fills, not at the end
     };
     if (!o.state_csv.empty()) {
         csv = std::make_unique<AtomicFile>(o.state_csv);
@@ -197,7 +199,9 @@ RunSummary run_pendulum(const Scene& s, const RunOptions& o) {
     const std::int64_t total = total_steps(s, o);
     std::unique_ptr<AtomicFile> csv;
     auto write_frame = [&] {
-        if (csv) csv->stream() << fmt::format("{:.15g},{:.15g},{:.15g}\n", st.t, st.x[0], st.v[0]);
+        if (!csv) return;
+        csv->stream() << fmt::format("{:.15g},{:.15g},{:.15g}\n", st.t, st.x[0], st.v[0]);
+        csv->check();
     };
     if (!o.state_csv.empty()) {
         csv = std::make_unique<AtomicFile>(o.state_csv);
@@ -250,8 +254,9 @@ RunSummary run_pendulum(const Scene& s, const RunOptions& o) {
 
 } // namespace
 
-std::vector<std::uint8_t> render_at(const Scene& s, double t, unsigned threads) {
-    const std::int64_t steps = std::llround(t / s.h);
+std::vector<std::uint8_t> render_at(const Scene& s, double t, unsigned threads, bool progress) {
+    const std::int64_t steps = steps_for_time(s, t, "time", false);
+    Progress shown(progress, std::max<std::int64_t>(steps, 1), s.substeps, false);
     const RenderDef rd = s.render.value_or(RenderDef{});
     Renderer renderer(rd.width, rd.height, s.width, s.height, rd.background);
     std::vector<std::uint8_t> rgba;
@@ -261,20 +266,26 @@ std::vector<std::uint8_t> render_at(const Scene& s, double t, unsigned threads) 
         IntegratorState st(1);
         st.x[0] = p.theta0;
         st.v[0] = p.omega0;
-        for (std::int64_t k = 0; k < steps; ++k) step(s.integrator, s.h, sys, st);
+        for (std::int64_t k = 0; k < steps; ++k) {
+            step(s.integrator, s.h, sys, st);
+            shown.update(k + 1);
+        }
         renderer.draw(frame_for_pendulum(s, st.x[0], 1.0 / renderer.scale()));
     } else {
         World world(s, threads);
-        for (std::int64_t k = 0; k < steps; ++k) world.step();
+        for (std::int64_t k = 0; k < steps; ++k) {
+            world.step();
+            shown.update(k + 1);
+        }
         renderer.draw(frame_for_world(s, world, 1.0 / renderer.scale()));
     }
     renderer.read_rgba(rgba);
     return rgba;
 }
 
-void render_frame_at(const Scene& s, double t, const std::string& png_path, unsigned threads) {
+void render_frame_at(const Scene& s, double t, const std::string& png_path, unsigned threads, bool progress) {
     const RenderDef rd = s.render.value_or(RenderDef{});
-    const std::vector<std::uint8_t> rgba = render_at(s, t, threads);
+    const std::vector<std::uint8_t> rgba = render_at(s, t, threads, progress);
     write_file_atomic(png_path, encode_png(rgba.data(), rd.width, rd.height));
 }
 

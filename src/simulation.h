@@ -58,11 +58,13 @@ struct RunSummary {
 /// std::runtime_error on I/O or GL failure.
 RunSummary run_scene(const Scene& scene, const RunOptions& options);
 
-/// Run the scene to time t (rounded to a whole step) and render that frame: RGBA8, top row
-/// first, at the scene's [render] size.
-std::vector<std::uint8_t> render_at(const Scene& scene, double t, unsigned threads = 1);
+/// Run the scene to time t (rounded to a whole step; UsageError past the step limit) and
+/// render that frame: RGBA8, top row first, at the scene's [render] size. `progress` shows
+/// a progress line on stderr once stepping takes more than a second.
+std::vector<std::uint8_t> render_at(const Scene& scene, double t, unsigned threads = 1, bool progress = false);
 /// render_at, encoded and written to `png_path` (atomically).
-void render_frame_at(const Scene& scene, double t, const std::string& png_path, unsigned threads = 1);
+void render_frame_at(const Scene& scene, double t, const std::string& png_path, unsigned threads = 1,
+                     bool progress = false);
 
 /// The summary as one JSON object (non-finite numbers as null).
 std::string summary_json(const RunSummary& summary);

@@ -17,6 +17,7 @@ set(VERLETBOX_TESTS
   test_exact
   test_stability
   test_report
+  test_safety
 )
 
 foreach(name IN LISTS VERLETBOX_TESTS)
@@ -42,6 +43,8 @@ add_test(NAME report_quick
                  $<TARGET_FILE:verletbox> ${CMAKE_CURRENT_BINARY_DIR}/report_quick ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(report_quick PROPERTIES FIXTURES_SETUP report_quick TIMEOUT 300)
 add_dependencies(test_cli verletbox)
+add_dependencies(test_safety verletbox)
+target_link_libraries(test_safety PRIVATE ZLIB::ZLIB)
 add_dependencies(test_report verletbox)
 
 # Every verletbox command shown in the README runs as shown.

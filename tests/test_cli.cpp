@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "cli_support.h"
 #include "png_io.h"
 #include "test_support.h"
 
@@ -21,48 +22,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int code;
-    std::string out; // stdout and stderr together
-};
-
-Result run_command(const std::string& cmd) {
-    FILE* p = popen(cmd.c_str(), "r");
-    std::string out;
-    char buf[4096];
-    while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-    const int status = pclose(p);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-Result run(const std::string& args) { return run_command(std::string(VERLETBOX_EXE) + " " + args + " 2>&1"); }
-
-/// The command with extra environment, e.g. "PATH=/nonexistent" (the executable's path is absolute).
-Result run_with_env(const std::string& env, const std::string& args) {
-    return run_command("env " + env + " " + std::string(VERLETBOX_EXE) + " " + args + " 2>&1");
-}
-
-std::string read(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-class Cli : public ::testing::Test {
-protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("verletbox_cli_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-    std::size_t files_in_dir() const {
-        return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}));
-    }
-    fs::path dir_;
-};
+using vbx::test::read;
+using vbx::test::Result;
+using vbx::test::run;
+using vbx::test::run_command;
+using vbx::test::run_with_env;
+using Cli = vbx::test::TempDirTest;
 
 // The README's example: exercise 3's CSV ends at t = 0.3 with x = 1.2, v = 2.
 TEST_F(Cli, Exercise3StateCsv) {
@@ -119,11 +84,12 @@ TEST_F(Cli, NonFiniteRunExitsThreeAndLeavesNoPartialFile) {
 }
 
 // [output] in the scene names the files when no flag does; a flag wins over it.
+// [output] paths are relative to the scene file's folder, wherever the command runs from (the
+// test's working folder is the build tree, not dir_).
 TEST_F(Cli, OutputBlockGivesDefaultPaths) {
     const fs::path scene = dir_ / "out.toml";
     std::ofstream(scene) << "[time]\nh = 0.1\nduration = 0.3\n[[particles]]\npos = [0.0, 0.0]\n"
-                            "[output]\nstate_csv = \""
-                         << (dir_ / "from_scene.csv").string() << "\"\n";
+                            "[output]\nstate_csv = \"from_scene.csv\"\n";
     ASSERT_EQ(run("run -q " + scene.string()).code, 0);
     EXPECT_TRUE(fs::exists(dir_ / "from_scene.csv"));
     ASSERT_EQ(run("run -q " + scene.string() + " --state-csv " + (dir_ / "from_flag.csv").string()).code, 0);

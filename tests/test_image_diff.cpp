@@ -45,8 +45,8 @@ TEST(ImageDiff, OneChangedPixel) {
     EXPECT_EQ(r.mismatched, 1);
     EXPECT_EQ(r.max_channel_delta, 100);
     EXPECT_NEAR(r.ratio, 1.0 / 2000.0, 1e-15);
-    // MSE over RGB = 100² / (3 · 2000).
-    EXPECT_NEAR(r.psnr, 10.0 * std::log10(255.0 * 255.0 / (10000.0 / 6000.0)), 1e-9);
+    // MSE over RGBA = 100² / (4 · 2000).
+    EXPECT_NEAR(r.psnr, 10.0 * std::log10(255.0 * 255.0 / (10000.0 / 8000.0)), 1e-9);
     const std::size_t i = 4 * (10 * 50 + 20);
     EXPECT_EQ(diff.rgba[i], 255);
     EXPECT_EQ(diff.rgba[i + 1], 0);
@@ -98,6 +98,18 @@ TEST(ImageDiff, MaskExcludesRegion) {
     EXPECT_EQ(r.mismatched, 0);
     EXPECT_EQ(r.ignored, 25);
     EXPECT_EQ(r.max_channel_delta, 0);
+}
+
+// A picture that differs only in alpha is not "identical": its PSNR is finite (over RGBA) and
+// its max channel delta is the alpha step. Truth: MSE = 124² · 10 / (4 · 2000) by hand.
+TEST(ImageDiff, AlphaOnlyDifferenceHasFinitePsnr) {
+    const Rgba8Image a = flat(50, 40, 100, 100, 100);
+    Rgba8Image b = a;
+    for (int x = 0; x < 10; ++x) b.rgba[4 * (10 * 50 + x) + 3] = 131;
+    const DiffResult r = diff_images(a, b, {});
+    EXPECT_EQ(r.max_channel_delta, 124);
+    ASSERT_TRUE(std::isfinite(r.psnr));
+    EXPECT_NEAR(r.psnr, 10.0 * std::log10(255.0 * 255.0 / (124.0 * 124.0 * 10.0 / 8000.0)), 1e-9);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // verletbox: the command line. All behaviour lives in the library; this file parses flags,
-// calls it, and maps outcomes to exit codes: 0 success, 1 I/O or GL failure, 2 bad scene or
-// usage, 3 the run became non-finite, 130 interrupted (Ctrl-C or SIGTERM).
+// checks every path before any work (README "Safety"), calls the library, and maps outcomes
+// to exit codes: 0 success, 1 I/O or GL failure, 2 bad scene, usage or refused path, 3 the
+// run became non-finite, 130 interrupted (Ctrl-C or SIGTERM). `diff`: 0 same, 1 differ, 2 error.
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -22,6 +23,7 @@
 #include "errors.h"
 #include "frame_output.h"
 #include "image_diff.h"
+#include "output_paths.h"
 #include "png_io.h"
 #include "report.h"
 #include "scene_load.h"
@@ -56,8 +58,30 @@ struct RunArgs {
     std::string scene, state_csv, summary_json, out_dir, video;
     std::optional<double> duration;
     unsigned threads = 0; // 0: all hardware threads
-    bool quiet = false;
+    bool quiet = false, overwrite = false;
 };
+
+// A folder of frames from an earlier run is not mixed with this one's: refused, or with
+// --overwrite emptied of its frames first (after every other check has passed).
+void prepare_frame_folder(const std::string& dir, bool overwrite) {
+    if (dir.empty()) return;
+    const std::int64_t old = vbx::FrameWriter::count_frames(dir);
+    if (old == 0) return;
+    if (!overwrite)
+        throw vbx::UsageError(fmt::format("--out {}: the folder already holds {} frame(s) (frame_*.png); give "
+                                          "--overwrite to replace them",
+                                          dir, old));
+    vbx::FrameWriter::remove_frames(dir);
+}
+
+// A number flag must be finite: CLI11's ranges let NaN through (every comparison with it is false).
+const CLI::Validator kFinite(
+    [](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        return std::isfinite(v) ? std::string() : "'" + text + "' is not a finite number";
+    },
+    "FINITE");
 
 unsigned thread_count(unsigned asked) { return asked == 0 ? vbx::ThreadPool::hardware_threads() : asked; }
 
@@ -67,13 +91,25 @@ struct DiffArgs {
     bool include_aa = false, json = false;
     std::int64_t max_pixels = 0;
     double max_ratio = 0.0;
+    std::int64_t image_pixels = vbx::PngLimits{}.max_pixels;
 };
 
-// Exit codes of `diff`: 0 within the allowance, 1 the images differ, 2 an error.
-int diff(const DiffArgs& args) {
-    auto load = [](const std::string& path, vbx::Rgba8Image& img) {
+// Exit codes of `diff`: 0 within the allowance, 1 the images differ, 2 an error (any: an
+// unreadable or oversized input, sizes that differ, no memory, an unwritable --diff-out).
+int diff_images(const DiffArgs& args) {
+    vbx::OutputPaths paths;
+    paths.input(args.a, "image");
+    paths.input(args.b, "image");
+    if (!args.mask.empty()) paths.input(args.mask, "mask");
+    paths.file(args.diff_out, "--diff-out");
+    paths.prepare();
+    std::unique_ptr<vbx::AtomicFile> out_file;
+    if (!args.diff_out.empty()) out_file = std::make_unique<vbx::AtomicFile>(args.diff_out);
+    vbx::PngLimits limits;
+    limits.max_pixels = args.image_pixels;
+    auto load = [&](const std::string& path, vbx::Rgba8Image& img) {
         std::string error;
-        if (!vbx::read_png(path, img.rgba, img.width, img.height, error)) {
+        if (!vbx::read_png(path, img.rgba, img.width, img.height, error, limits)) {
             fmt::print(stderr, "verletbox diff: cannot read {}: {}\n", path, error);
             return false;
         }
@@ -99,9 +135,12 @@ int diff(const DiffArgs& args) {
         options.mask = &mask;
     }
     vbx::Rgba8Image out;
-    const vbx::DiffResult r = vbx::diff_images(a, b, options, args.diff_out.empty() ? nullptr : &out);
-    if (!args.diff_out.empty())
-        vbx::write_file_atomic(args.diff_out, vbx::encode_png(out.rgba.data(), out.width, out.height));
+    const vbx::DiffResult r = vbx::diff_images(a, b, options, out_file ? &out : nullptr);
+    if (out_file) {
+        const std::vector<std::uint8_t> png = vbx::encode_png(out.rgba.data(), out.width, out.height);
+        out_file->stream().write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+        out_file->commit();
+    }
     // Either allowance passes; with neither given, only identical (counted) pixels pass.
     const bool pass = r.mismatched <= args.max_pixels || r.ratio <= args.max_ratio;
     auto psnr = [&] { return std::isfinite(r.psnr) ? fmt::format("{:.2f}", r.psnr) : std::string("inf"); };
@@ -116,6 +155,17 @@ int diff(const DiffArgs& args) {
             r.mismatched, static_cast<std::int64_t>(a.width) * a.height - r.ignored, 100.0 * r.ratio, r.antialiased,
             r.ignored, r.max_channel_delta, psnr());
     return pass ? 0 : 1;
+}
+
+int diff(const DiffArgs& args) {
+    try {
+        return diff_images(args);
+    } catch (const std::bad_alloc&) {
+        fmt::print(stderr, "verletbox diff: out of memory\n");
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "verletbox diff: {}\n", e.what());
+    }
+    return kExitScene;
 }
 
 struct BenchArgs {
@@ -164,12 +214,21 @@ int bench(const BenchArgs& args) {
 int run(RunArgs args) {
     const vbx::Scene scene = vbx::load_scene_file(args.scene);
     // The scene's [output] paths stand in for flags that were not given.
+    const char* csv_what = args.state_csv.empty() ? "[output] state_csv" : "--state-csv";
+    const char* json_what = args.summary_json.empty() ? "[output] summary_json" : "--summary-json";
     if (args.state_csv.empty()) args.state_csv = scene.output.state_csv;
     if (args.summary_json.empty()) args.summary_json = scene.output.summary_json;
-    if (args.duration && !(std::isfinite(*args.duration) && *args.duration > 0.0)) {
-        fmt::print(stderr, "verletbox: --duration must be a positive number of seconds\n");
-        return kExitScene;
-    }
+    if (args.duration) vbx::steps_for_time(scene, *args.duration, "--duration", true);
+    if (!args.video.empty() && vbx::VideoPipe::container_for(args.video).empty())
+        throw vbx::UsageError("--video " + args.video + ": the file must end in .mp4, .mkv or .mov");
+    vbx::OutputPaths paths;
+    paths.input(args.scene, "scene file");
+    paths.file(args.state_csv, csv_what);
+    if (args.summary_json != "-") paths.file(args.summary_json, json_what);
+    paths.folder(args.out_dir, "--out");
+    paths.file(args.video, "--video");
+    paths.prepare();
+    prepare_frame_folder(args.out_dir, args.overwrite);
     for (const vbx::Advisory& a : vbx::advisories(scene))
         if (a.warning) fmt::print(stderr, "{}: warning: {}\n", args.scene, a.text);
 
@@ -185,6 +244,10 @@ int run(RunArgs args) {
         return kExitScene;
     }
     options.stop = &g_stop;
+    // Opened now: an unwritable place fails before the first step, not after the run.
+    std::unique_ptr<vbx::AtomicFile> summary_file;
+    if (!args.summary_json.empty() && args.summary_json != "-")
+        summary_file = std::make_unique<vbx::AtomicFile>(args.summary_json);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     const vbx::RunSummary summary = vbx::run_scene(scene, options);
@@ -197,10 +260,9 @@ int run(RunArgs args) {
     const std::string json = vbx::summary_json(summary);
     if (args.summary_json == "-") {
         fmt::print("{}", json);
-    } else if (!args.summary_json.empty()) {
-        vbx::AtomicFile out(args.summary_json);
-        out.stream() << json;
-        out.commit();
+    } else if (summary_file) {
+        summary_file->stream() << json;
+        summary_file->commit();
     }
     if (!args.quiet && args.summary_json != "-") {
         fmt::print("{}: {} steps to t = {:g} s, energy {:.6g} -> {:.6g} J, state {}\n", args.scene, summary.steps,
@@ -231,12 +293,13 @@ int main(int argc, char** argv) {
     run_cmd->add_option("scene", run_args.scene, "Scene file (TOML)")->required();
     run_cmd->add_option("--state-csv", run_args.state_csv, "Write t,id,x,y,vx,vy per particle per frame");
     run_cmd->add_option("--summary-json", run_args.summary_json, "Write the run summary as JSON ('-': stdout)");
-    run_cmd->add_option("--duration", run_args.duration, "Override the scene's duration, s");
+    run_cmd->add_option("--duration", run_args.duration, "Override the scene's duration, s")->check(kFinite);
     run_cmd->add_option("--out", run_args.out_dir, "Render frames to DIR/frame_000000.png, …");
     run_cmd->add_option("--video", run_args.video, "Render frames into a video file through ffmpeg");
     run_cmd->add_option("--threads", run_args.threads, "Threads for the collision stages (default: all)")
         ->check(CLI::Range(1u, 256u));
     run_cmd->add_flag("--quiet,-q", run_args.quiet, "No progress line and no closing summary line");
+    run_cmd->add_flag("--overwrite", run_args.overwrite, "Remove the frames an earlier run left in the --out folder");
 
     DiffArgs diff_args;
     auto* diff_cmd =
@@ -244,7 +307,7 @@ int main(int argc, char** argv) {
     diff_cmd->add_option("a", diff_args.a, "First PNG (the reference)")->required();
     diff_cmd->add_option("b", diff_args.b, "Second PNG")->required();
     diff_cmd->add_option("--threshold", diff_args.threshold, "YIQ threshold, 0 to 1 (default 0.1)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(kFinite & CLI::Range(0.0, 1.0));
     diff_cmd->add_flag("--include-aa", diff_args.include_aa, "Count anti-aliased pixels as differences");
     diff_cmd->add_option("--mask", diff_args.mask, "PNG of the same size: non-black pixels are ignored");
     diff_cmd->add_option("--diff-out", diff_args.diff_out, "Write the diff image: red differs, yellow anti-aliasing");
@@ -252,13 +315,16 @@ int main(int argc, char** argv) {
     diff_cmd->add_option("--max-diff-pixels", diff_args.max_pixels, "Pass with up to N mismatched pixels")
         ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
     diff_cmd->add_option("--max-diff-ratio", diff_args.max_ratio, "Pass with up to this ratio of mismatched pixels")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(kFinite & CLI::Range(0.0, 1.0));
+    diff_cmd
+        ->add_option("--max-pixels", diff_args.image_pixels, "Largest image read, pixels (default 67108864 = 64 MP)")
+        ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 32));
 
     std::string frame_scene, frame_out;
     double frame_time = 0.0;
     auto* frame_cmd = app.add_subcommand("frame", "Render the scene at one time into one PNG");
     frame_cmd->add_option("scene", frame_scene, "Scene file (TOML)")->required();
-    frame_cmd->add_option("--time", frame_time, "Time to render, s (default 0)")->check(CLI::Range(0.0, 1e9));
+    frame_cmd->add_option("--time", frame_time, "Time to render, s (default 0)")->check(kFinite & CLI::Range(0.0, 1e9));
     frame_cmd->add_option("--out", frame_out, "PNG file to write")->required();
     int frame_width = 0, frame_height = 0;
     frame_cmd->add_option("--width", frame_width, "Image width, pixels (default: the scene's)")
@@ -286,7 +352,11 @@ int main(int argc, char** argv) {
     compare_cmd->add_option("--json", compare_json, "Write the comparison as JSON");
     compare_cmd->add_option("--frames", compare_frames, "Frames to run (default: the scene's duration)")
         ->check(CLI::Range(1, 10000000));
-    compare_cmd->add_option("--threads", compare_threads, "verletbox's threads (default: all)");
+    compare_cmd->add_option("--threads", compare_threads, "verletbox's threads (default: all)")
+        ->check(CLI::Range(1u, 256u));
+    bool compare_overwrite = false;
+    compare_cmd->add_flag("--overwrite", compare_overwrite,
+                          "Remove the frames an earlier run left in the --out folder");
 
     vbx::ReportOptions report_options;
     auto* report_cmd = app.add_subcommand(
@@ -311,6 +381,10 @@ int main(int argc, char** argv) {
         if (*bench_cmd) return bench(bench_args);
         if (*diff_cmd) return diff(diff_args);
         if (*report_cmd) {
+            vbx::OutputPaths paths;
+            paths.input(report_options.scenes_dir, "scenes folder");
+            paths.folder(report_options.out_dir, "--out");
+            paths.check(); // the report makes its folder once its scenes are read
             report_options.progress = &std::cerr;
             vbx::write_report(report_options);
             return 0;
@@ -321,16 +395,23 @@ int main(int argc, char** argv) {
                 fmt::print(stderr, "{}: not comparable with Box2D: {}\n", compare_scene, why);
                 return kExitScene;
             }
+            vbx::OutputPaths paths;
+            paths.input(compare_scene, "scene file");
+            paths.folder(compare_out, "--out");
+            paths.file(compare_json, "--json");
+            paths.prepare();
+            prepare_frame_folder(compare_out, compare_overwrite);
+            std::unique_ptr<vbx::AtomicFile> json_file;
+            if (!compare_json.empty()) json_file = std::make_unique<vbx::AtomicFile>(compare_json);
             vbx::CompareOptions options;
             options.frames = compare_frames;
             options.out_dir = compare_out;
             options.threads = thread_count(compare_threads);
             const vbx::CompareResult result = vbx::compare_scene(scene, options);
             fmt::print("{}", vbx::compare_table(scene, result));
-            if (!compare_json.empty()) {
-                vbx::AtomicFile out(compare_json);
-                out.stream() << vbx::compare_json(scene, result);
-                out.commit();
+            if (json_file) {
+                json_file->stream() << vbx::compare_json(scene, result);
+                json_file->commit();
             }
             return 0;
         }
@@ -340,11 +421,20 @@ int main(int argc, char** argv) {
             if (frame_width > 0) render.width = frame_width;
             if (frame_height > 0) render.height = frame_height;
             scene.render = render;
-            vbx::render_frame_at(scene, frame_time, frame_out, vbx::ThreadPool::hardware_threads());
+            vbx::steps_for_time(scene, frame_time, "--time", false);
+            vbx::OutputPaths paths;
+            paths.input(frame_scene, "scene file");
+            paths.file(frame_out, "--out");
+            paths.prepare();
+            vbx::render_frame_at(scene, frame_time, frame_out, vbx::ThreadPool::hardware_threads(),
+                                 ::isatty(STDERR_FILENO) != 0);
             return 0;
         }
     } catch (const vbx::SceneError& e) {
         fmt::print(stderr, "{}\n", e.what());
+        return kExitScene;
+    } catch (const vbx::UsageError& e) {
+        fmt::print(stderr, "verletbox: {}\n", e.what());
         return kExitScene;
     } catch (const vbx::RunError& e) {
         fmt::print(stderr, "{}: run stopped: {}\n", *bench_cmd ? bench_args.scene : run_args.scene, e.what());
