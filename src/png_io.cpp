@@ -92,23 +92,43 @@ void put_be32(std::vector<std::uint8_t>& out, std::uint32_t v) {
     for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
 }
 
-/// Where the palette chunk of a palette image with fewer than 256 entries is: its offset and
-/// data length; {0, 0} for any other PNG (or one too broken to say, which stb then refuses).
-std::pair<std::size_t, std::size_t> short_palette(const std::uint8_t* data, std::size_t size) {
-    static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (size < 8 || std::memcmp(data, kSignature, 8) != 0) return {0, 0};
+/// What decode_png needs to know of a PNG's chunks before stb sees it.
+struct PngLayout {
     int colour_type = -1;
+    std::size_t palette_pos = 0, palette_len = 0; // the PLTE chunk (offset 0: none)
+    bool empty_data_chunk = false;                // a zero-length IDAT (legal, and UB in stb)
+};
+
+PngLayout layout_of(const std::uint8_t* data, std::size_t size) {
+    static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    PngLayout l;
+    if (size < 8 || std::memcmp(data, kSignature, 8) != 0) return l;
     for (std::size_t pos = 8; pos + 12 <= size;) {
         const std::size_t len = be32(data + pos);
-        if (len > size - pos - 12) break;
+        if (len > size - pos - 12) break; // truncated: stb says so
         const std::uint8_t* type = data + pos + 4;
-        if (std::memcmp(type, "IHDR", 4) == 0 && len >= 10) colour_type = data[pos + 8 + 9];
-        if (std::memcmp(type, "PLTE", 4) == 0)
-            return colour_type == 3 && len % 3 == 0 && len < 768 ? std::pair{pos, len} : std::pair{std::size_t{0}, len};
-        if (std::memcmp(type, "IDAT", 4) == 0) break;
+        if (std::memcmp(type, "IHDR", 4) == 0 && len >= 10) l.colour_type = data[pos + 8 + 9];
+        if (std::memcmp(type, "PLTE", 4) == 0 && l.palette_pos == 0) l.palette_pos = pos, l.palette_len = len;
+        if (std::memcmp(type, "IDAT", 4) == 0 && len == 0) l.empty_data_chunk = true;
         pos += 12 + len;
     }
-    return {0, 0};
+    return l;
+}
+
+/// The PNG without its zero-length IDAT chunks: stb 2.27 copies them with memcpy(NULL, …, 0),
+/// undefined behaviour that UBSan reports (found by fuzz_png).
+std::vector<std::uint8_t> without_empty_data_chunks(const std::uint8_t* data, std::size_t size) {
+    std::vector<std::uint8_t> out(data, data + 8);
+    std::size_t pos = 8;
+    for (; pos + 12 <= size;) {
+        const std::size_t len = be32(data + pos);
+        if (len > size - pos - 12) break;
+        if (!(len == 0 && std::memcmp(data + pos + 4, "IDAT", 4) == 0))
+            out.insert(out.end(), data + pos, data + pos + 12 + len);
+        pos += 12 + len;
+    }
+    out.insert(out.end(), data + pos, data + size); // a truncated tail, as it was
+    return out;
 }
 
 /// The PNG with its palette padded to 256 entries of one grey `fill`, CRC included.
@@ -156,10 +176,20 @@ bool decode_png(const std::uint8_t* data, std::size_t size, std::vector<std::uin
                 " pixels, more than the limit of " + std::to_string(limits.max_pixels) + " (--max-pixels raises it)";
         return false;
     }
+    // A zero-length IDAT chunk is dropped before stb sees it (see without_empty_data_chunks).
+    PngLayout layout = layout_of(data, size);
+    std::vector<std::uint8_t> cleaned;
+    if (layout.empty_data_chunk) {
+        cleaned = without_empty_data_chunks(data, size);
+        data = cleaned.data();
+        size = cleaned.size();
+        layout = layout_of(data, size);
+    }
     // A palette shorter than 256 entries: an index past it is read by stb from uninitialised
     // memory. Decoded twice with the missing entries black, then white: any pixel that differs
     // used an index past the palette.
-    if (const auto [pos, len] = short_palette(data, size); pos != 0) {
+    const std::size_t pos = layout.palette_pos, len = layout.palette_len;
+    if (layout.colour_type == 3 && pos != 0 && len % 3 == 0 && len < 768) {
         const std::vector<std::uint8_t> black = padded_palette(data, size, pos, len, 0x00);
         const std::vector<std::uint8_t> white = padded_palette(data, size, pos, len, 0xff);
         std::vector<std::uint8_t> other;

@@ -50,9 +50,18 @@ void Fields::fail_table(const std::string& what) const {
                      path_.empty() ? "(top level)" : path_, what);
 }
 
+namespace {
+// A TOML number as a double. An integer is converted (rounded to the nearest double): toml++'s
+// value<double>() is empty for integers past 2⁵³ that a double cannot hold exactly.
+double as_double(const toml::node& n) {
+    if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+    return n.as_floating_point()->get();
+}
+} // namespace
+
 double Fields::check_number(std::string_view key, const toml::node& n, Range range) const {
     if (!n.is_number()) fail(key, fmt::format("must be a number, not a {}", toml_type_name(n)));
-    const double value = n.value<double>().value();
+    const double value = as_double(n);
     if (!std::isfinite(value)) fail(key, fmt::format("must be finite (got {})", value));
     if (range.min_open ? !(value > range.min) : !(value >= range.min))
         fail(key, fmt::format("must be {} {:g} (got {:g})", range.min_open ? ">" : ">=", range.min, value));
@@ -99,7 +108,7 @@ Vec2 Fields::vec2(std::string_view key, std::optional<Vec2> fallback, Range rang
         fail(key, "must be an array of two numbers, [x, y]");
     double xy[2];
     for (std::size_t i = 0; i < 2; ++i) {
-        xy[i] = (*a)[i].value<double>().value();
+        xy[i] = as_double((*a)[i]);
         if (!std::isfinite(xy[i])) fail(key, fmt::format("must be finite (got {})", xy[i]));
         if (xy[i] < range.min || xy[i] > range.max || (range.min_open && xy[i] == range.min))
             fail(key, fmt::format("components must be in {}{:g}, {:g}] (got {:g})", range.min_open ? "(" : "[",

@@ -488,4 +488,40 @@ TEST_F(Safety, DiffErrorsExitTwo) {
     EXPECT_EQ(run("diff " + a.string() + " " + dir_.string()).code, 2);
 }
 
+// --- fuzz findings, kept fixed ------------------------------------------------------------------
+
+std::string regression(const std::string& name) {
+    return std::string(VERLETBOX_SOURCE_DIR) + "/fuzz/regressions/" + name;
+}
+
+// An integer a double cannot hold exactly (79045694150420949 > 2⁵³) made toml++'s value<double>()
+// empty and the loader threw std::bad_optional_access (exit 1, no location). It is now read as
+// the nearest double and refused by the key's range, located.
+TEST_F(Safety, FuzzFindingIntegerPastTwoToThe53IsANumber) {
+    const Result r = run("check " + regression("fuzz_scene-integer-past-2p53.toml"));
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find(":7:10: world.height: must be <= 1e+06 (got 7.90457e+16)"), std::string::npos) << r.out;
+    const fs::path ok = dir_ / "big_int.toml";
+    std::ofstream(ok) << read(scene()) << "[[particles]]\npos = [1.0, 2.0]\nmass = 9007199254740993\n";
+    EXPECT_EQ(run("check " + ok.string()).code, 2); // 9.007e15 kg is past the mass limit, refused, located
+}
+
+// A zero-length IDAT chunk (legal) reached memcpy(NULL, …, 0) inside stb (UBSan). It is dropped
+// before decoding: the picture decodes, the same as the file without that chunk.
+TEST_F(Safety, FuzzFindingEmptyDataChunkDecodes) {
+    const std::string bytes = read(regression("fuzz_png-empty-idat.png"));
+    ASSERT_EQ(bytes.substr(33, 8), std::string("\0\0\0\0IDAT", 8)); // the empty chunk right after IHDR
+    const std::string without = bytes.substr(0, 33) + bytes.substr(45);
+    std::vector<std::uint8_t> a, b;
+    int w = 0, h = 0, w2 = 0, h2 = 0;
+    std::string error, error2;
+    const bool ok_a =
+        vbx::decode_png(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), a, w, h, error);
+    const bool ok_b =
+        vbx::decode_png(reinterpret_cast<const std::uint8_t*>(without.data()), without.size(), b, w2, h2, error2);
+    EXPECT_EQ(ok_a, ok_b) << error << " / " << error2;
+    EXPECT_EQ(error, error2);
+    EXPECT_EQ(a, b);
+}
+
 } // namespace

@@ -14,6 +14,7 @@ packages=(
   zlib1g-dev                         # the PNG encoder's deflate
   libbox2d-dev                       # the Box2D 2.4.1 reference
   gnuplot-nox                        # the plots of `verletbox report`
+  clang libclang-rt-14-dev           # libFuzzer harnesses (tools/fuzz.sh)
 )
 
 missing=()
