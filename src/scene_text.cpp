@@ -74,9 +74,23 @@ void guard_toml_text(std::string_view text, const std::string& name) {
         }
         if (c == '"' || c == '\'') { // a string: skipped whole, escapes and line breaks included
             const bool triple = text.substr(i, 3) == std::string_view(c == '"' ? "\"\"\"" : "'''");
+            // toml++ 3.3 tests the characters of a quoted key, and the one after a backslash
+            // (past a line-ending backslash's blanks), with is_whitespace(), which reaches
+            // __builtin_unreachable for most non-ASCII code points (found by fuzz_scene).
+            const bool key = ctx != Context::value || inline_key;
             std::size_t k = i + (triple ? 3 : 1);
             for (; k < n; ++k) {
+                if (key && static_cast<unsigned char>(text[k]) >= 0x80)
+                    fail(k, "a non-ASCII character in a quoted key");
                 if (text[k] == '\\' && c == '"') {
+                    std::size_t next = k + 1;
+                    while (triple && next < n && std::string_view(" \t\r\n").find(text[next]) != std::string_view::npos)
+                        ++next;
+                    if (next < n && static_cast<unsigned char>(text[next]) >= 0x80) {
+                        for (std::size_t p = k + 1; p < next; ++p)
+                            if (text[p] == '\n') new_line(p);
+                        fail(next, "a non-ASCII character right after a backslash (write it as \\uXXXX)");
+                    }
                     if (k + 1 < n && text[k + 1] == '\n') new_line(k + 1);
                     ++k;
                 } else if (text[k] == '\n') {

@@ -19,8 +19,11 @@ inline constexpr int kMaxTomlDepth = 64;
 std::string read_scene_text(const std::string& path);
 
 /// Refuse (SceneError with line and column) text nested deeper than kMaxTomlDepth, or holding
-/// a non-ASCII byte outside a string or comment: TOML allows none there, and toml++ 3.3 reaches
-/// undefined behaviour (__builtin_unreachable in is_non_ascii_horizontal_whitespace) on some.
+/// a non-ASCII byte where toml++ 3.3 passes it to is_whitespace(), whose non-ASCII branch
+/// reaches __builtin_unreachable for most code points (é, ö, ² …): outside strings and comments
+/// (TOML allows none there), in a quoted key (no scene key has one), and right after a
+/// backslash in a basic string (an escape, or the next line after a line-ending backslash;
+/// write \uXXXX there). Non-ASCII text elsewhere in string values and in comments is allowed.
 void guard_toml_text(std::string_view text, const std::string& name);
 
 } // namespace vbx

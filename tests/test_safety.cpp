@@ -34,6 +34,10 @@ using vbx::test::run_with_env;
 
 std::string quote(const fs::path& p) { return "'" + p.string() + "'"; } // test paths hold no '
 
+std::string regression(const std::string& name) {
+    return std::string(VERLETBOX_SOURCE_DIR) + "/fuzz/regressions/" + name;
+}
+
 int count_frames(const fs::path& dir) {
     int n = 0;
     for (const auto& e : fs::directory_iterator(dir)) {
@@ -356,7 +360,20 @@ TEST_F(Safety, NonAsciiOutsideStringsIsRefused) {
     const Result r = run("check " + p.string());
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_NE(r.out.find("u.toml:1:7:"), std::string::npos) << r.out;
-    std::ofstream(p) << "# café ²\ndescription = \"café ² ☃\"\n" << read(scene());
+    // Where toml++ 3.3 tests a character with is_whitespace() (UB for é, ö, ²): in a quoted key,
+    // after a backslash, and on the line after a line-ending backslash (fuzz_scene's finding).
+    for (const std::string& text : {std::string("\"k\xc3\xb6\" = 1\n"), std::string("x = \"\\\xc3\xb6\"\n"),
+                                    std::string("description = \"\"\"a \\\n\xc3\xb6\"\"\"\n")}) {
+        std::ofstream(p) << text;
+        const Result bad = run("check " + p.string());
+        EXPECT_EQ(bad.code, 2) << text << bad.out;
+        EXPECT_NE(bad.out.find("non-ASCII"), std::string::npos) << bad.out;
+    }
+    const Result found = run("check " + regression("fuzz_scene-nonascii-after-backslash.toml"));
+    EXPECT_EQ(found.code, 2) << found.out;
+    EXPECT_NE(found.out.find(":4:20: (syntax): a non-ASCII character right after a backslash"), std::string::npos)
+        << found.out;
+    std::ofstream(p) << "# café ²\ndescription = \"café ² ☃ \\u00e9\"\n" << read(scene());
     const Result ok = run("check " + p.string());
     EXPECT_EQ(ok.code, 0) << ok.out;
 }
@@ -490,9 +507,6 @@ TEST_F(Safety, DiffErrorsExitTwo) {
 
 // --- fuzz findings, kept fixed ------------------------------------------------------------------
 
-std::string regression(const std::string& name) {
-    return std::string(VERLETBOX_SOURCE_DIR) + "/fuzz/regressions/" + name;
-}
 
 // An integer a double cannot hold exactly (79045694150420949 > 2⁵³) made toml++'s value<double>()
 // empty and the loader threw std::bad_optional_access (exit 1, no location). It is now read as
