@@ -103,13 +103,14 @@ PngLayout layout_of(const std::uint8_t* data, std::size_t size) {
     static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     PngLayout l;
     if (size < 8 || std::memcmp(data, kSignature, 8) != 0) return l;
-    for (std::size_t pos = 8; pos + 12 <= size;) {
+    for (std::size_t pos = 8; pos + 8 <= size;) {
         const std::size_t len = be32(data + pos);
-        if (len > size - pos - 12) break; // truncated: stb says so
         const std::uint8_t* type = data + pos + 4;
+        // Checked first: stb reads an empty chunk whose CRC is cut off too.
+        if (std::memcmp(type, "IDAT", 4) == 0 && len == 0) l.empty_data_chunk = true;
+        if (pos + 12 > size || len > size - pos - 12) break; // truncated: stb says so
         if (std::memcmp(type, "IHDR", 4) == 0 && len >= 10) l.colour_type = data[pos + 8 + 9];
         if (std::memcmp(type, "PLTE", 4) == 0 && l.palette_pos == 0) l.palette_pos = pos, l.palette_len = len;
-        if (std::memcmp(type, "IDAT", 4) == 0 && len == 0) l.empty_data_chunk = true;
         pos += 12 + len;
     }
     return l;
@@ -120,11 +121,14 @@ PngLayout layout_of(const std::uint8_t* data, std::size_t size) {
 std::vector<std::uint8_t> without_empty_data_chunks(const std::uint8_t* data, std::size_t size) {
     std::vector<std::uint8_t> out(data, data + 8);
     std::size_t pos = 8;
-    for (; pos + 12 <= size;) {
+    for (; pos + 8 <= size;) {
         const std::size_t len = be32(data + pos);
-        if (len > size - pos - 12) break;
-        if (!(len == 0 && std::memcmp(data + pos + 4, "IDAT", 4) == 0))
-            out.insert(out.end(), data + pos, data + pos + 12 + len);
+        const bool empty_data = len == 0 && std::memcmp(data + pos + 4, "IDAT", 4) == 0;
+        if (pos + 12 > size || len > size - pos - 12) { // truncated (an empty chunk loses its CRC's rest)
+            if (empty_data) pos = size;
+            break;
+        }
+        if (!empty_data) out.insert(out.end(), data + pos, data + pos + 12 + len);
         pos += 12 + len;
     }
     out.insert(out.end(), data + pos, data + size); // a truncated tail, as it was

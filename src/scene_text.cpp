@@ -72,7 +72,11 @@ void guard_toml_text(std::string_view text, const std::string& name) {
             i = end - 1;
             continue;
         }
-        if (c == '"' || c == '\'') { // a string: skipped whole, escapes and line breaks included
+        // A quote opens a string only where a key or a value starts; elsewhere (`0'x`) it is a
+        // stray character that toml++ reads as part of the token, as this scanner then does.
+        const char before = i > 0 ? text[i - 1] : '\n';
+        const bool token_start = std::string_view(" \t\r\n=[{,.").find(before) != std::string_view::npos;
+        if ((c == '"' || c == '\'') && token_start) { // a string: skipped whole, escapes and line breaks included
             const bool triple = text.substr(i, 3) == std::string_view(c == '"' ? "\"\"\"" : "'''");
             // toml++ 3.3 tests the characters of a quoted key, and the one after a backslash
             // (past a line-ending backslash's blanks), with is_whitespace(), which reaches

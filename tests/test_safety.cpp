@@ -507,7 +507,6 @@ TEST_F(Safety, DiffErrorsExitTwo) {
 
 // --- fuzz findings, kept fixed ------------------------------------------------------------------
 
-
 // An integer a double cannot hold exactly (79045694150420949 > 2⁵³) made toml++'s value<double>()
 // empty and the loader threw std::bad_optional_access (exit 1, no location). It is now read as
 // the nearest double and refused by the key's range, located.
@@ -536,6 +535,27 @@ TEST_F(Safety, FuzzFindingEmptyDataChunkDecodes) {
     EXPECT_EQ(ok_a, ok_b) << error << " / " << error2;
     EXPECT_EQ(error, error2);
     EXPECT_EQ(a, b);
+}
+
+// Every input the fuzzers ever found, through the command line: a clear refusal or a result,
+// never a crash (this suite also runs under ASan + UBSan).
+TEST_F(Safety, EveryFuzzFindingIsHandled) {
+    int scenes = 0, pngs = 0;
+    for (const auto& e : fs::directory_iterator(std::string(VERLETBOX_SOURCE_DIR) + "/fuzz/regressions")) {
+        const std::string name = e.path().filename().string(), path = e.path().string();
+        if (name.rfind("fuzz_scene-", 0) == 0) {
+            const Result r = run("check " + path);
+            EXPECT_EQ(r.code, 2) << name << ": " << r.out;
+            EXPECT_NE(r.out.find(path + ":"), std::string::npos) << r.out; // located
+            ++scenes;
+        } else if (name.rfind("fuzz_png-", 0) == 0) {
+            const Result r = run("diff " + path + " " + path);
+            EXPECT_TRUE(r.code == 0 || r.code == 2) << name << ": " << r.out;
+            ++pngs;
+        }
+    }
+    EXPECT_GE(scenes, 3);
+    EXPECT_GE(pngs, 2);
 }
 
 } // namespace
