@@ -63,6 +63,7 @@ add_library(verletbox_lib STATIC
   src/box2d_reference.cpp
   src/collision_sweep.cpp
   src/compare.cpp
+  src/contact.cpp
   src/exact.cpp
   src/forces.cpp
   src/frame_draw.cpp

@@ -93,6 +93,21 @@ std::vector<std::string> describe(const Scene& s) {
 
 std::vector<Advisory> advisories(const Scene& s) {
     std::vector<Advisory> out;
+    // The equal split moves both circles of a pair by half the overlap whatever their masses:
+    // a contact between masses m₁ < m₂ changes the pair's momentum by (m₂ − m₁)/(m₁ + m₂) of
+    // the momentum it exchanges.
+    if (s.collisions && s.collisions->split == MassSplit::equal) {
+        double lo = 1e300, hi = 0.0;
+        for (const ParticleDef& p : s.particles)
+            if (!p.fixed) lo = std::min(lo, p.mass), hi = std::max(hi, p.mass);
+        if (hi > lo)
+            out.push_back(
+                {fmt::format("collisions: split = \"equal\" with masses from {:g} to {:g} kg: a contact between "
+                             "the lightest and the heaviest changes momentum by {:.0f} % of what it exchanges; "
+                             "use split = \"mass\"",
+                             lo, hi, 100.0 * (hi - lo) / (hi + lo)),
+                 true});
+    }
     const Method m = s.integrator.method;
     const double limit = stability_limit(m);
     auto oscillator = [&](const char* what, double omega) {

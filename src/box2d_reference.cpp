@@ -46,8 +46,11 @@ struct Box2dWorld::Impl {
             b2FixtureDef fd;
             fd.shape = &circle;
             fd.density = static_cast<float>(p.mass / (std::numbers::pi * p.radius * p.radius)); // m = ρπr²
-            fd.friction = 0.0f;
-            fd.restitution = 0.0f;
+            // The same contact physics: Box2D combines friction by the geometric mean and
+            // restitution by the maximum, as verletbox does; one restitution threshold.
+            fd.friction = static_cast<float>(p.friction);
+            fd.restitution = static_cast<float>(p.restitution);
+            if (s.collisions) fd.restitutionThreshold = static_cast<float>(s.collisions->restitution_threshold);
             if (!collide) fd.filter.maskBits = 0;
             body->CreateFixture(&fd);
             bodies.push_back(body);
@@ -65,8 +68,9 @@ struct Box2dWorld::Impl {
                 edge.SetTwoSided(corners[i], corners[(i + 1) % 4]);
                 b2FixtureDef fd;
                 fd.shape = &edge;
-                fd.friction = 0.0f;
-                fd.restitution = 0.0f;
+                fd.friction = static_cast<float>(s.collisions->wall_friction);
+                fd.restitution = static_cast<float>(s.collisions->wall_restitution);
+                fd.restitutionThreshold = static_cast<float>(s.collisions->restitution_threshold);
                 walls->CreateFixture(&fd);
             }
         }

@@ -2,9 +2,10 @@
 // The same scene in Box2D 2.4.1: the reference verletbox's collisions are checked against. All
 // of Box2D lives behind this interface (box2d_reference.cpp is the only file that includes it).
 //
-// Mapping: circles → dynamic bodies (fixed rotation, friction 0, restitution 0, density such
-// that the mass matches, no sleeping); static circles → static bodies; the window → four
-// static edges (when the scene clamps to its window); gravity → the world's gravity; without
+// Mapping: circles → dynamic bodies (fixed rotation, the circle's friction and restitution,
+// the scene's restitution threshold, density such that the mass matches, no sleeping); static
+// circles → static bodies; the window → four static edges with the walls' friction and
+// restitution (when the scene clamps to its window); gravity → the world's gravity; without
 // [collisions] the bodies do not collide; every other declared force is computed by
 // verletbox's own force code on Box2D's state and applied to the body centres each step.
 // Box2D's own limits stay in: b2_maxTranslation (2 m per step), b2_linearSlop (0.005 m of

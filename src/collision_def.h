@@ -9,8 +9,8 @@ enum class RelaxMode {
 };
 
 enum class MassSplit {
-    equal, // each of a pair moves half of the overlap (the slides)
-    mass,  // each moves in proportion to the other's mass (by inverse mass)
+    equal, // each of a pair moves half of the overlap (the slides); breaks momentum for unequal masses
+    mass,  // each moves in proportion to the other's mass (by inverse mass): momentum is kept
 };
 
 enum class BroadPhase {
@@ -18,13 +18,24 @@ enum class BroadPhase {
     all_pairs, // every pair: O(N²), the oracle
 };
 
+/// What a contact does to velocities (README "Contacts").
+enum class ContactResponse {
+    velocity,  // position passes move positions only; a velocity pass then sets each contact's
+               // normal velocity from its approach before the solve (restitution, friction)
+    positions, // the slides: the velocity is whatever the position corrections leave, so an
+               // overlap present at the start of a step becomes outward speed
+};
+
 struct CollisionDef {
     int passes = 1; // relaxation passes per step
     RelaxMode mode = RelaxMode::gauss_seidel;
-    MassSplit split = MassSplit::equal;
+    MassSplit split = MassSplit::mass;
     BroadPhase broad_phase = BroadPhase::grid;
-    bool circles = true; // relax overlapping circle pairs
-    bool window = true;  // keep circles inside the window
+    ContactResponse response = ContactResponse::velocity;
+    bool circles = true;                // relax overlapping circle pairs
+    bool window = true;                 // keep circles inside the window
+    double restitution_threshold = 1.0; // m/s: slower approaches do not bounce (as Box2D's default)
+    double wall_restitution = 0.0, wall_friction = 0.0;
 };
 
 } // namespace vbx

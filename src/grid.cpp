@@ -69,4 +69,31 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     for (std::size_t i = 0; i < n; ++i) order_[cursor_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
+std::vector<int> row_blocks(const UniformGrid& g, int first, int step, const ThreadPool& pool) {
+    const auto start = g.cell_start();
+    const int nx = g.nx();
+    std::vector<int> rows;
+    for (int y = first; y < g.ny(); y += step) rows.push_back(y);
+    std::size_t total = 0;
+    for (int y : rows) total += start[static_cast<std::size_t>(y + 1) * nx] - start[static_cast<std::size_t>(y) * nx];
+    const std::size_t tasks = std::max<std::size_t>(1, std::min<std::size_t>(4 * pool.threads(), rows.size()));
+    std::vector<int> bounds{0}; // indices into rows
+    std::size_t seen = 0;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        const int y = rows[r];
+        seen += start[static_cast<std::size_t>(y + 1) * nx] - start[static_cast<std::size_t>(y) * nx];
+        if (seen * tasks >= total * bounds.size() && bounds.size() < tasks) bounds.push_back(static_cast<int>(r + 1));
+    }
+    if (bounds.back() != static_cast<int>(rows.size())) bounds.push_back(static_cast<int>(rows.size()));
+    // Turn row indices back into row numbers: bounds[t] … bounds[t+1] index `rows`.
+    std::vector<int> out;
+    out.reserve(bounds.size() * 2);
+    for (std::size_t t = 0; t + 1 < bounds.size(); ++t) {
+        if (bounds[t] == bounds[t + 1]) continue;
+        out.push_back(rows[static_cast<std::size_t>(bounds[t])]);
+        out.push_back(rows[static_cast<std::size_t>(bounds[t + 1] - 1)] + 1);
+    }
+    return out; // pairs [begin, end) of row numbers, stepping by `step`
+}
+
 } // namespace vbx

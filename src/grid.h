@@ -31,4 +31,9 @@ private:
     std::vector<std::uint32_t> order_, start_, cell_of_, cursor_;
 };
 
+/// Rows first, first + step, … split into blocks holding about equal numbers of circles (piles
+/// fill few rows), about 4 per thread: pairs [begin, end) of row numbers, stepping by `step`.
+/// Which block a row lands in never changes a result: rows are independent within a stage.
+std::vector<int> row_blocks(const UniformGrid& g, int first, int step, const ThreadPool& pool);
+
 } // namespace vbx

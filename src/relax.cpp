@@ -97,35 +97,6 @@ inline bool masked_factor(const Body& p, const Body& q, double& dx, double& dy, 
     return true;
 }
 
-/// Rows split into blocks holding about equal numbers of circles (piles fill few rows).
-/// Which block a row lands in never changes a result: rows are independent within a stage.
-std::vector<int> balanced_rows(const UniformGrid& g, int first, int step, const ThreadPool& pool) {
-    const auto start = g.cell_start();
-    const int nx = g.nx();
-    std::vector<int> rows;
-    for (int y = first; y < g.ny(); y += step) rows.push_back(y);
-    std::size_t total = 0;
-    for (int y : rows) total += start[static_cast<std::size_t>(y + 1) * nx] - start[static_cast<std::size_t>(y) * nx];
-    const std::size_t tasks = std::max<std::size_t>(1, std::min<std::size_t>(4 * pool.threads(), rows.size()));
-    std::vector<int> bounds{0}; // indices into rows
-    std::size_t seen = 0;
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-        const int y = rows[r];
-        seen += start[static_cast<std::size_t>(y + 1) * nx] - start[static_cast<std::size_t>(y) * nx];
-        if (seen * tasks >= total * bounds.size() && bounds.size() < tasks) bounds.push_back(static_cast<int>(r + 1));
-    }
-    if (bounds.back() != static_cast<int>(rows.size())) bounds.push_back(static_cast<int>(rows.size()));
-    // Turn row indices back into row numbers: bounds[t] … bounds[t+1] index `rows`.
-    std::vector<int> out;
-    out.reserve(bounds.size() * 2);
-    for (std::size_t t = 0; t + 1 < bounds.size(); ++t) {
-        if (bounds[t] == bounds[t + 1]) continue;
-        out.push_back(rows[static_cast<std::size_t>(bounds[t])]);
-        out.push_back(rows[static_cast<std::size_t>(bounds[t + 1] - 1)] + 1);
-    }
-    return out; // pairs [begin, end) of row numbers, stepping by `step`
-}
-
 // Jacobi, gathered: each circle sums its own corrections from every neighbour in a fixed
 // order (cells row by row, circles in id order), so no two tasks write the same place.
 void jacobi_rows(const UniformGrid& g, RelaxBodies& b, int row0, int row1) {
@@ -208,7 +179,7 @@ void coincident_direction(std::uint32_t lo, std::uint32_t hi, double& ux, double
 
 void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool& pool) {
     if (mode == RelaxMode::jacobi) {
-        const std::vector<int> blocks = balanced_rows(g, 0, 1, pool);
+        const std::vector<int> blocks = row_blocks(g, 0, 1, pool);
         b.dx.resize(b.size());
         b.dy.resize(b.size());
         pool.run(blocks.size() / 2, [&](std::size_t t) { jacobi_rows(g, b, blocks[2 * t], blocks[2 * t + 1]); });
@@ -224,7 +195,7 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
     }
     // Even rows, then odd rows: rows of one parity touch disjoint row pairs (y, y+1).
     for (int parity = 0; parity < 2; ++parity) {
-        const std::vector<int> blocks = balanced_rows(g, parity, 2, pool);
+        const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
         pool.run(blocks.size() / 2, [&](std::size_t t) {
             for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) gauss_seidel_row(g, b, y);
         });

@@ -20,7 +20,9 @@ struct ParticleDef {
     double mass = 1.0;   // kg
     double radius = 0.1; // m
     std::uint32_t group = 0;
-    bool fixed = false; // a static circle: never moves, feels no force
+    bool fixed = false;       // a static circle: never moves, feels no force
+    double restitution = 0.0; // e, 0–1: the share of approach speed a contact gives back
+    double friction = 0.0;    // μ ≥ 0: Coulomb friction at contacts (circles slide, never roll)
 };
 
 enum class ColorMode { particle, speed, group };

@@ -34,6 +34,8 @@ ParticleDef read_common(Fields& f) {
     p.radius = f.number("radius", 0.1, kRadius);
     p.group = static_cast<std::uint32_t>(f.integer("group", 0, 0, 1'000'000));
     p.fixed = f.boolean("static", false);
+    p.restitution = f.number("restitution", 0.0, Range{0.0, 1.0});
+    p.friction = f.number("friction", 0.0, Range{0.0, 100.0});
     if (p.fixed) p.velocity = {};
     return p;
 }
@@ -287,7 +289,13 @@ void read_collisions(Fields& top, Scene& s) {
     c.passes = static_cast<int>(f->integer("passes", 1, 1, 1000));
     c.mode = f->choice("mode", "gauss-seidel", {"jacobi", "gauss-seidel"}) == "jacobi" ? RelaxMode::jacobi
                                                                                        : RelaxMode::gauss_seidel;
-    c.split = f->choice("split", "equal", {"equal", "mass"}) == "mass" ? MassSplit::mass : MassSplit::equal;
+    c.split = f->choice("split", "mass", {"equal", "mass"}) == "mass" ? MassSplit::mass : MassSplit::equal;
+    c.response = f->choice("response", "velocity", {"velocity", "positions"}) == "positions"
+                     ? ContactResponse::positions
+                     : ContactResponse::velocity;
+    c.restitution_threshold = f->number("restitution_threshold", c.restitution_threshold, Range{0.0, 1e6});
+    c.wall_restitution = f->number("wall_restitution", 0.0, Range{0.0, 1.0});
+    c.wall_friction = f->number("wall_friction", 0.0, Range{0.0, 100.0});
     c.broad_phase = f->choice("broad_phase", "grid", {"grid", "all-pairs"}) == "all-pairs" ? BroadPhase::all_pairs
                                                                                            : BroadPhase::grid;
     c.circles = f->boolean("circles", true);

@@ -164,9 +164,18 @@ RunSummary run_world(const Scene& s, const RunOptions& o) {
     }
     std::unique_ptr<FrameOutput> frames;
     if (wants_frames(o)) frames = std::make_unique<FrameOutput>(s, o);
+    // The settled figure: kinetic energy averaged over the frames of the run's last second (an
+    // instant in a pile swings 10–100× within seconds).
+    const double settle_from = static_cast<double>(total) * s.h - kSettleWindow;
+    double ke_sum = 0.0;
+    std::int64_t ke_frames = 0;
     auto output_frame = [&] {
         write_frame();
         if (frames) frames->write(frame_for_world(s, world, frames->pixel()));
+        if (world.time() >= settle_from - 0.5 * s.h) {
+            ke_sum += world.kinetic_energy();
+            ++ke_frames;
+        }
     };
     r.energy_initial = world.kinetic_energy() + world.potential_energy();
     output_frame();
@@ -183,6 +192,7 @@ RunSummary run_world(const Scene& s, const RunOptions& o) {
     r.force_evaluations = world.force_evaluations();
     r.state_hash = world.state_hash();
     r.kinetic_energy = world.kinetic_energy();
+    r.kinetic_energy_last_s_mean = ke_frames ? ke_sum / static_cast<double>(ke_frames) : r.kinetic_energy;
     if (s.collisions) r.overlaps = world.overlap_stats();
     if (csv && !r.interrupted) csv->commit(); // an interrupted run leaves no partial CSV
     return r;
@@ -317,6 +327,8 @@ std::string summary_json(const RunSummary& r) {
                        json_number(r.energy_final));
     out += fmt::format("  \"force_evaluations\": {},\n  \"wall_time_s\": {},\n  \"kinetic_energy\": {}",
                        r.force_evaluations, json_number(r.wall_seconds), json_number(r.kinetic_energy));
+    if (!r.pendulum)
+        out += fmt::format(",\n  \"kinetic_energy_last_s_mean\": {}", json_number(r.kinetic_energy_last_s_mean));
     if (r.overlaps) {
         const OverlapStats& o = *r.overlaps;
         out += fmt::format(",\n  \"max_overlap\": {},\n  \"mean_overlap\": {},\n", json_number(o.max_overlap),

@@ -12,6 +12,9 @@
 
 namespace vbx {
 
+/// The window, s, at the end of a run over which the settled kinetic energy is averaged.
+inline constexpr double kSettleWindow = 1.0;
+
 struct RunOptions {
     std::optional<double> duration;          // overrides the scene's, s
     std::string state_csv;                   // empty: no state file
@@ -46,12 +49,13 @@ struct RunSummary {
     std::int64_t force_evaluations = 0;
     double wall_seconds = 0.0;
     std::optional<PendulumResult> pendulum;
-    std::optional<OverlapStats> overlaps; // scenes with collisions: at the end of the run
-    double kinetic_energy = 0.0;          // J, at the end
-    std::int64_t frames_written = 0;      // rendered frames (PNG files or video frames)
-    std::optional<RenderTiming> timing;   // when frames were rendered
-    std::string gl_description;           // which GL drew them
-    bool interrupted = false;             // stopped early by RunOptions::stop
+    std::optional<OverlapStats> overlaps;    // scenes with collisions: at the end of the run
+    double kinetic_energy = 0.0;             // J, at the end
+    double kinetic_energy_last_s_mean = 0.0; // J, mean over the frames of the last kSettleWindow
+    std::int64_t frames_written = 0;         // rendered frames (PNG files or video frames)
+    std::optional<RenderTiming> timing;      // when frames were rendered
+    std::string gl_description;              // which GL drew them
+    bool interrupted = false;                // stopped early by RunOptions::stop
 };
 
 /// Run the scene to its end (or until options.stop). Throws RunError on non-finite state,

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "constants.h"
 #include "errors.h"
 #include "hash.h"
 
@@ -49,6 +50,44 @@ World::World(const Scene& scene, unsigned threads)
     bodies_.walls = collisions_ && collisions_->window;
     bodies_.width = width_;
     bodies_.height = height_;
+    if (collisions_) {
+        contact_.threshold = collisions_->restitution_threshold;
+        contact_.wall_e = collisions_->wall_restitution;
+        contact_.wall_mu = collisions_->wall_friction;
+        contact_.h = h_;
+        const bool any = contact_.wall_e > 0.0 || contact_.wall_mu > 0.0 ||
+                         std::any_of(scene.particles.begin(), scene.particles.end(),
+                                     [](const ParticleDef& p) { return p.restitution > 0.0 || p.friction > 0.0; });
+        if (any) {
+            for (const ParticleDef& p : scene.particles) material_.push_back({p.restitution, p.friction});
+            material_k_.resize(n);
+            contact_.material = &material_k_;
+        }
+        if (collisions_->response == ContactResponse::velocity) separate_initial_overlaps();
+    }
+}
+
+// Circles placed overlapping are pushed apart before the first step, as positions only: they
+// start where they touch, at the velocities the scene gave them. Without this the first step's
+// push would be speed (two circles 0.25 m into each other would fly apart).
+void World::separate_initial_overlaps() {
+    if (!collisions_->circles || size() < 2) return;
+    const bool grid = collisions_->broad_phase == BroadPhase::grid;
+    for (int pass = 0; pass < kMaxInitialSeparationPasses; ++pass) {
+        if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
+        gather(grid ? grid_.order().data() : nullptr);
+        const std::vector<Body> before = bodies_.body;
+        relax_and_clamp(1);
+        bool moved = false;
+        for (std::size_t k = 0; k < size() && !moved; ++k)
+            moved = bodies_.body[k].x != before[k].x || bodies_.body[k].y != before[k].y;
+        if (!moved) return;
+        for (std::size_t k = 0; k < size(); ++k) {
+            const std::size_t i = bodies_.id[k];
+            state_.x[2 * i] = bodies_.body[k].x;
+            state_.x[2 * i + 1] = bodies_.body[k].y;
+        }
+    }
 }
 
 World::~World() = default;
@@ -97,7 +136,19 @@ void World::resolve_collisions() {
     const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
     if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
     gather(grid ? grid_.order().data() : nullptr);
-    for (int pass = 0; pass < c.passes; ++pass) {
+    relax_and_clamp(c.passes);
+    if (c.response == ContactResponse::positions) {
+        scatter();
+        return;
+    }
+    solve_contact_velocities();
+    scatter_with_velocities();
+}
+
+void World::relax_and_clamp(int passes) {
+    const CollisionDef& c = *collisions_;
+    const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
+    for (int pass = 0; pass < passes; ++pass) {
         if (c.circles) {
             if (grid)
                 relax_pass(c.mode, grid_, bodies_, *pool_);
@@ -106,7 +157,60 @@ void World::resolve_collisions() {
         }
         if (c.window) clamp_to_window(bodies_, width_, height_, *pool_);
     }
-    scatter();
+}
+
+// ṽ, the velocity before the position passes, and v, the velocity they leave (PBD's
+// (x − x_prev)/h for the Verlet family; v + Δx/h for methods that keep v), per body in grid
+// order; then the contacts' velocity pass.
+void World::solve_contact_velocities() {
+    const Method m = settings_.method;
+    const bool verlet = !velocity_is_state(m) && m != Method::leapfrog;
+    const std::vector<double>& kept = m == Method::leapfrog ? state_.v_prev : state_.v;
+    motion_.resize(size());
+    parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::size_t i = bodies_.id[k];
+            const Body& b = bodies_.body[k];
+            const double x = state_.x[2 * i], y = state_.x[2 * i + 1]; // before the position passes
+            double ax, ay;
+            if (verlet) {
+                ax = (x - state_.x_prev[2 * i]) / h_;
+                ay = (y - state_.x_prev[2 * i + 1]) / h_;
+            } else {
+                ax = kept[2 * i];
+                ay = kept[2 * i + 1];
+            }
+            motion_[k] = {ax + (b.x - x) / h_, ay + (b.y - y) / h_, ax, ay};
+            if (contact_.material) material_k_[k] = material_[i];
+        }
+    });
+    if (collisions_->circles && collisions_->broad_phase == BroadPhase::grid)
+        velocity_pass(grid_, bodies_, motion_, contact_, *pool_);
+    else
+        velocity_pass_all_pairs(bodies_, motion_, contact_, collisions_->circles);
+}
+
+void World::scatter_with_velocities() {
+    const Method m = settings_.method;
+    const bool verlet = !velocity_is_state(m) && m != Method::leapfrog;
+    std::vector<double>& kept = m == Method::leapfrog ? state_.v_prev : state_.v;
+    parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::size_t i = bodies_.id[k];
+            const Body& b = bodies_.body[k];
+            const Motion& v = motion_[k];
+            state_.x[2 * i] = b.x;
+            state_.x[2 * i + 1] = b.y;
+            if (verlet) { // the velocity the next step uses is (x − x_prev)/h
+                state_.x_prev[2 * i] = b.x - h_ * v.vx;
+                state_.x_prev[2 * i + 1] = b.y - h_ * v.vy;
+            } else {
+                kept[2 * i] = v.vx;
+                kept[2 * i + 1] = v.vy;
+            }
+        }
+    });
+    state_.positions_changed();
 }
 
 void World::gather(const std::uint32_t* order) {

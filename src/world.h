@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "contact.h"
 #include "forces.h"
 #include "grid.h"
 #include "integrators.h"
@@ -52,8 +53,12 @@ public:
 private:
     void integrate();
     void resolve_collisions();
+    void separate_initial_overlaps();
     void gather(const std::uint32_t* order); // state → bodies_ in `order` (null: id order)
-    void scatter();                          // bodies_ → state, carrying the velocity change
+    void relax_and_clamp(int passes);
+    void scatter();                  // bodies_ → state, carrying the velocity change
+    void solve_contact_velocities(); // the velocity pass (ContactResponse::velocity)
+    void scatter_with_velocities();  // bodies_ and motion_ → state
     void check_finite();
     template <class Fn>
     void parallel_chunks(std::size_t n, Fn&& fn);
@@ -74,6 +79,10 @@ private:
     std::unique_ptr<ThreadPool> pool_;
     UniformGrid grid_;
     RelaxBodies bodies_;
+    std::vector<Motion> motion_;       // velocity pass: per body in grid order
+    std::vector<Material> material_;   // per particle id; empty when every e and μ is 0
+    std::vector<Material> material_k_; // material_ in grid order, for the pass
+    ContactParams contact_;
 };
 
 } // namespace vbx

@@ -18,6 +18,7 @@ set(VERLETBOX_TESTS
   test_stability
   test_report
   test_safety
+  test_contact
 )
 
 foreach(name IN LISTS VERLETBOX_TESTS)

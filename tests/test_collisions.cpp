@@ -236,7 +236,7 @@ TEST(Determinism, GaltonStateHashPinned) {
     RunOptions o;
     o.threads = 2;
     const RunSummary r = run_scene(s, o);
-    EXPECT_EQ(r.state_hash, "e5f27bf3b1faf12a") << "galton.toml (3 s) state_hash is now " << r.state_hash;
+    EXPECT_EQ(r.state_hash, "e3403c4d243efa03") << "galton.toml (3 s) state_hash is now " << r.state_hash;
 }
 
 // The summary carries the collision statistics.

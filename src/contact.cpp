@@ -1,0 +1,178 @@
+#include "contact.h"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "constants.h"
+
+namespace vbx {
+
+namespace {
+
+// The change of normal velocity vₙ a contact makes, from its approach ṽₙ (see contact.h): an
+// approaching contact leaves −e ṽₙ (or 0 below the threshold); one that was not approaching
+// keeps at most ṽₙ (the push's extra speed is taken back) and is not pushed (pushing such
+// contacts apart at the velocity level made piles jitter: pile_400 kept 0.33 J at 20 s
+// against 3.5e-4 J without).
+inline double normal_change(double vn, double approach, double e, double threshold) {
+    if (approach < 0.0) return (approach < -threshold ? -e * approach : 0.0) - vn;
+    return vn > approach ? approach - vn : 0.0;
+}
+
+// Friction's velocity change along t: removes the tangential relative speed vt, at most
+// μ × the normal velocity change (Coulomb, in impulses per unit effective mass).
+inline double friction_change(double vt, double mu, double normal_change) {
+    const double limit = mu * (normal_change > 0.0 ? normal_change : 0.0);
+    return std::clamp(-vt, -limit, limit);
+}
+
+/// One pair: i and j in contact after the position passes get their normal (and, with
+/// material, tangential) relative velocity set. `Material` false: e = μ = 0 for every circle.
+template <bool kMaterial>
+inline void contact_pair(const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::size_t i,
+                         std::size_t j) {
+    const Body& P = b.body[i];
+    const Body& Q = b.body[j];
+    const double dx = Q.x - P.x, dy = Q.y - P.y, reach = (P.r + Q.r) * (1.0 + kContactTolerance);
+    const double d2 = dx * dx + dy * dy;
+    const double wsum = P.w + Q.w;
+    if (!(d2 < reach * reach) || d2 == 0.0 || !(wsum > 0.0)) return;
+    const double inv_d = 1.0 / std::sqrt(d2), nx = dx * inv_d, ny = dy * inv_d;
+    Motion& a = m[i];
+    Motion& c = m[j];
+    const double vn = nx * (c.vx - a.vx) + ny * (c.vy - a.vy);
+    const double an = nx * (c.ax - a.ax) + ny * (c.ay - a.ay);
+    double e = 0.0, mu = 0.0;
+    if constexpr (kMaterial) {
+        const Material& mi = (*p.material)[i];
+        const Material& mj = (*p.material)[j];
+        e = std::max(mi.e, mj.e);
+        mu = std::sqrt(mi.mu * mj.mu);
+    }
+    const double dvn = normal_change(vn, an, e, p.threshold);
+    const double si = P.w / wsum, sj = Q.w / wsum;
+    a.vx -= si * dvn * nx, a.vy -= si * dvn * ny;
+    c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
+    if constexpr (kMaterial) {
+        if (mu > 0.0) {
+            const double tx = -ny, ty = nx;
+            const double vt = tx * (c.vx - a.vx) + ty * (c.vy - a.vy);
+            const double dvt = friction_change(vt, mu, vn + dvn - an);
+            a.vx -= si * dvt * tx, a.vy -= si * dvt * ty;
+            c.vx += sj * dvt * tx, c.vy += sj * dvt * ty;
+        }
+    }
+}
+
+// One wall: the circle touches it when within kContactTolerance of its radius; n points into
+// the window. The wall does not move: the circle takes the whole change.
+// A bounce (e > 0, approach past the threshold) also mirrors the position: the circle would
+// have met the wall inside the step and come back e × the depth it was predicted to reach;
+// ending the step at the wall instead loses m g v h per bounce (2 % over ten 5 m bounces at
+// 16 substeps). `h` = 0 (the second wall pass) leaves positions alone.
+template <bool kMaterial>
+inline void contact_wall(Body& c, Motion& v, double gap, double nx, double ny, double e, double mu, double threshold,
+                         double h) {
+    if (!(gap < c.r * kContactTolerance)) return;
+    const double vn = nx * v.vx + ny * v.vy, an = nx * v.ax + ny * v.ay;
+    const double dvn = normal_change(vn, an, e, threshold);
+    if (e > 0.0 && an < -threshold && h > 0.0) {
+        const double predicted_gap = gap - (vn - an) * h; // before the position passes moved it by (v − ṽ)h
+        if (predicted_gap < 0.0) c.x -= e * predicted_gap * nx, c.y -= e * predicted_gap * ny;
+    }
+    v.vx += dvn * nx, v.vy += dvn * ny;
+    if constexpr (kMaterial) {
+        if (mu > 0.0) {
+            const double tx = -ny, ty = nx;
+            const double dvt = friction_change(tx * v.vx + ty * v.vy, mu, vn + dvn - an);
+            v.vx += dvt * tx, v.vy += dvt * ty;
+        }
+    }
+}
+
+// kMaterial: restitution and friction as given; the second wall pass (after the pairs) runs
+// with kFriction false, since the wall's load was already used for friction (and the bounce's
+// position mirrored) in the first.
+template <bool kMaterial, bool kFriction = kMaterial>
+void walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, ThreadPool& pool) {
+    const std::size_t n = b.size();
+    const std::size_t tasks = std::min<std::size_t>(std::max<std::size_t>(1, n / 8192), pool.threads());
+    pool.run(tasks, [&](std::size_t t) {
+        for (std::size_t k = t * n / tasks; k < (t + 1) * n / tasks; ++k) {
+            Body& c = b.body[k];
+            if (c.w <= 0.0) continue;
+            double e = p.wall_e, mu = p.wall_mu;
+            if constexpr (kMaterial) {
+                e = std::max(e, (*p.material)[k].e);
+                mu = kFriction ? std::sqrt(mu * (*p.material)[k].mu) : 0.0;
+            }
+            const double h = kFriction ? p.h : 0.0; // positions mirrored in the first wall pass only
+            contact_wall<kMaterial>(c, m[k], c.x - c.r, 1.0, 0.0, e, mu, p.threshold, h);
+            contact_wall<kMaterial>(c, m[k], b.width - c.r - c.x, -1.0, 0.0, e, mu, p.threshold, h);
+            contact_wall<kMaterial>(c, m[k], c.y - c.r, 0.0, 1.0, e, mu, p.threshold, h);
+            contact_wall<kMaterial>(c, m[k], b.height - c.r - c.y, 0.0, -1.0, e, mu, p.threshold, h);
+        }
+    });
+}
+
+// The pairs of one grid row, in the Gauss–Seidel relaxation's order: the cell's own pairs and
+// the forward neighbours (x+1, y), (x-1, y+1), (x, y+1), (x+1, y+1). Touches rows y and y+1.
+template <bool kMaterial>
+void pairs_in_row(const UniformGrid& g, const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, int cy) {
+    const auto start = g.cell_start();
+    const int nx = g.nx(), ny = g.ny();
+    for (int cx = 0; cx < nx; ++cx) {
+        const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
+        for (std::size_t i = start[c]; i < start[c + 1]; ++i) {
+            const std::size_t same_hi = start[c + (cx + 1 < nx ? 2 : 1)];
+            for (std::size_t j = i + 1; j < same_hi; ++j) contact_pair<kMaterial>(b, m, p, i, j);
+            if (cy + 1 < ny) {
+                const std::size_t row = static_cast<std::size_t>(cy + 1) * nx;
+                const std::size_t lo = start[row + std::max(cx - 1, 0)];
+                const std::size_t hi = start[row + std::min(cx + 1, nx - 1) + 1];
+                for (std::size_t j = lo; j < hi; ++j) contact_pair<kMaterial>(b, m, p, i, j);
+            }
+        }
+    }
+}
+
+template <bool kMaterial>
+void pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, ThreadPool& pool) {
+    if (b.walls) walls<kMaterial>(b, m, p, pool);
+    for (int parity = 0; parity < 2; ++parity) {
+        const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
+        pool.run(blocks.size() / 2, [&](std::size_t t) {
+            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) pairs_in_row<kMaterial>(g, b, m, p, y);
+        });
+    }
+    // Again after the pairs (normal only): a pair's push can send a circle back against a wall.
+    if (b.walls) walls<kMaterial, false>(b, m, p, pool);
+}
+
+} // namespace
+
+void velocity_pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
+                   ThreadPool& pool) {
+    if (p.material)
+        pass<true>(g, b, m, p, pool);
+    else
+        pass<false>(g, b, m, p, pool);
+}
+
+void velocity_pass_all_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, bool circles) {
+    ThreadPool one(1);
+    auto run = [&](auto material) {
+        constexpr bool kMaterial = decltype(material)::value;
+        if (b.walls) walls<kMaterial, kMaterial>(b, m, p, one);
+        for (std::size_t i = 0; circles && i < b.size(); ++i)
+            for (std::size_t j = i + 1; j < b.size(); ++j) contact_pair<kMaterial>(b, m, p, i, j);
+        if (b.walls) walls<kMaterial, false>(b, m, p, one);
+    };
+    if (p.material)
+        run(std::true_type{});
+    else
+        run(std::false_type{});
+}
+
+} // namespace vbx

@@ -1,0 +1,51 @@
+#pragma once
+// The velocity pass of a contact (README "Contacts"): after the position passes have pushed
+// circles apart, each contact's relative velocity is set from what it was before the solve.
+// With n the unit normal from circle i to j, v the velocities after the position passes and
+// ṽ those before the solve (the approach), per contact and per wall:
+//     target vₙ = −e ṽₙ       when ṽₙ < −threshold   (a bounce, restitution e)
+//               = max(ṽₙ, 0)  otherwise               (a resting or separating contact)
+//     Δvₙ = target − n·(vⱼ − vᵢ), shared as vᵢ −= sᵢ Δvₙ n, vⱼ += sⱼ Δvₙ n (sᵢ = wᵢ/(wᵢ + wⱼ)),
+// so a push that removed overlap already there at the start of the step (spawned, left by the
+// last step, passed on through neighbours or off a wall) leaves no speed, and momentum is kept
+// for the mass split. Coulomb friction then removes tangential relative speed up to μ times the
+// normal velocity change target − ṽₙ. Circles do not rotate: friction only slides.
+// Pairs combine e by the maximum and μ by the geometric mean, as Box2D does.
+#include <vector>
+
+#include "grid.h"
+#include "relax.h"
+#include "thread_pool.h"
+
+namespace vbx {
+
+/// One circle's velocity in the pass, in the bodies' (grid) order: v, being solved, and ṽ, the
+/// velocity before the position passes. 32 bytes.
+struct Motion {
+    double vx, vy, ax, ay;
+};
+
+/// Restitution e (0–1) and friction μ of one circle.
+struct Material {
+    double e = 0.0, mu = 0.0;
+};
+
+struct ContactParams {
+    double threshold = 1.0;             // m/s: approaches slower than this do not bounce
+    double wall_e = 0.0, wall_mu = 0.0; // the window's walls
+    double h = 0.0;                     // the step, s (a bounce off a wall mirrors its depth)
+    /// Per body in grid order; empty when every e and μ is 0 (the pass then does less work).
+    const std::vector<Material>* material = nullptr;
+};
+
+/// The velocity pass over the contacts the grid finds (bodies and motion in the grid's order),
+/// walls first and last when b.walls is set (a bounce off a wall also moves the circle). Deterministic for any thread
+/// count, in the Gauss–Seidel relaxation's order (even rows, then odd rows).
+void velocity_pass(const UniformGrid& grid, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
+                   ThreadPool& pool);
+
+/// The same over all pairs i < j in index order (the all-pairs broad phase); with `circles`
+/// false, the walls only.
+void velocity_pass_all_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, bool circles);
+
+} // namespace vbx
