@@ -49,6 +49,7 @@ void guard_toml_text(std::string_view text, const std::string& name) {
     bool inline_key = false; // inside '{', before the '=' of an entry
     int components = 0;      // dots in the key being read
     bool line_blank = true;  // nothing but blanks so far on this line
+    bool in_bare = false;    // inside a bare value token (a number, date, boolean …)
     int line = 1;
     std::size_t line_start = 0;
     const std::size_t n = text.size();
@@ -72,10 +73,14 @@ void guard_toml_text(std::string_view text, const std::string& name) {
             i = end - 1;
             continue;
         }
-        // A quote opens a string only where a key or a value starts; elsewhere (`0'x`) it is a
-        // stray character that toml++ reads as part of the token, as this scanner then does.
+        // A quote opens a string, and a bracket an array or table, only where a key or a value
+        // starts; inside a bare value (`0'x`, `2500-00-['…`) they are stray characters that
+        // toml++ reads as part of the token, testing each with is_whitespace(), as the
+        // non-ASCII check here then does.
+        const bool in_value = ctx == Context::value && !inline_key;
         const char before = i > 0 ? text[i - 1] : '\n';
-        const bool token_start = std::string_view(" \t\r\n=[{,.").find(before) != std::string_view::npos;
+        const bool token_start =
+            in_value ? !in_bare : std::string_view(" \t\r\n=[{,.").find(before) != std::string_view::npos;
         if ((c == '"' || c == '\'') && token_start) { // a string: skipped whole, escapes and line breaks included
             const bool triple = text.substr(i, 3) == std::string_view(c == '"' ? "\"\"\"" : "'''");
             // toml++ 3.3 tests the characters of a quoted key, and the one after a backslash
@@ -107,11 +112,13 @@ void guard_toml_text(std::string_view text, const std::string& name) {
             }
             i = (k < n && text[k] == '\n') ? k - 1 : k;
             line_blank = false;
+            in_bare = in_value; // whatever follows a string value directly belongs to its token
             continue;
         }
         if (c == '\n') {
             new_line(i);
             line_blank = true;
+            in_bare = false;
             if (open.empty()) { // a statement ends with its line unless a bracket is open
                 ctx = Context::key;
                 components = 0;
@@ -131,6 +138,8 @@ void guard_toml_text(std::string_view text, const std::string& name) {
         case Context::value:
             if (inline_key && c == '.') ++components, too_deep(i);
             if (inline_key && c == '=') inline_key = false, components = 0;
+            if (in_value && in_bare && c != ']' && c != '}' && c != ',' && !blank) break; // the token goes on
+            in_bare = in_value && !blank && c != '[' && c != '{' && c != ']' && c != '}' && c != ',' && c != '=';
             if (c == '[' || c == '{') {
                 open.push_back(c);
                 inline_key = c == '{';
