@@ -18,6 +18,7 @@ struct BenchRow {
     double particle_substeps_per_s = 0.0;
     double mean_overlap = 0.0, max_overlap = 0.0; // m, at the end
     double kinetic_energy = 0.0;                  // J, at the end
+    double kinetic_energy_last_s_mean = 0.0;      // J, mean over the frames of the last second (untimed)
 };
 
 /// Run `frames` frames (each the scene's substeps) on `threads` threads.
@@ -26,10 +27,12 @@ BenchRow bench_scene(const Scene& scene, std::int64_t frames, unsigned threads);
 BenchRow bench_box2d(const Scene& scene, std::int64_t frames);
 
 inline constexpr const char* kBenchHeader =
-    "scene,particles,threads,frames,ms_per_frame,particle_substeps_per_s,mean_overlap,max_overlap,kinetic_energy";
+    "scene,particles,threads,frames,ms_per_frame,particle_substeps_per_s,mean_overlap,max_overlap,kinetic_energy,"
+    "kinetic_energy_last_s_mean";
 std::string bench_csv_row(const BenchRow& row);
 /// With --box2d the CSV gains a first column, `engine`.
 inline constexpr const char* kBenchEngineHeader = "engine,scene,particles,threads,frames,ms_per_frame,particle_"
-                                                  "substeps_per_s,mean_overlap,max_overlap,kinetic_energy";
+                                                  "substeps_per_s,mean_overlap,max_overlap,kinetic_energy,"
+                                                  "kinetic_energy_last_s_mean";
 
 } // namespace vbx

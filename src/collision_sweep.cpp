@@ -25,7 +25,7 @@ std::vector<CollisionSweepRow> collision_sweep(const Scene& pile, const Collisio
                 r.bench.scene = pile.source;
                 r.bench.frames = plan.frames;
                 r.bench.ms_per_frame = r.bench.mean_overlap = r.bench.max_overlap = r.bench.kinetic_energy =
-                    std::numeric_limits<double>::quiet_NaN();
+                    r.bench.kinetic_energy_last_s_mean = std::numeric_limits<double>::quiet_NaN();
             }
             rows.push_back(r);
         }
@@ -57,7 +57,9 @@ void mark_pareto_fronts(std::vector<CollisionSweepRow>& rows) {
         }
     };
     front([](const CollisionSweepRow& r) { return r.bench.mean_overlap; }, &CollisionSweepRow::pareto_overlap);
-    front([](const CollisionSweepRow& r) { return r.bench.kinetic_energy; }, &CollisionSweepRow::pareto_energy);
+    // The settled figure: one instant of a pile swings 10–100× within seconds.
+    front([](const CollisionSweepRow& r) { return r.bench.kinetic_energy_last_s_mean; },
+          &CollisionSweepRow::pareto_energy);
 }
 
 } // namespace vbx

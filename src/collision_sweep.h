@@ -17,7 +17,7 @@ struct CollisionSweepRow {
     int velocity_iterations = 0;  // box2d
     RunStatus status = RunStatus::ok;
     bool pareto_overlap = false; // on the front of (ms/frame, mean overlap)
-    bool pareto_energy = false;  // on the front of (ms/frame, kinetic energy)
+    bool pareto_energy = false;  // on the front of (ms/frame, kinetic energy over the last second)
 };
 
 struct CollisionSweepPlan {

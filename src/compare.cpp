@@ -1,5 +1,6 @@
 #include "compare.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "frame_draw.h"
 #include "frame_output.h"
 #include "render_gl.h"
+#include "simulation.h"
 #include "world.h"
 
 namespace vbx {
@@ -121,6 +123,8 @@ CompareResult compare_scene(const Scene& s, const CompareOptions& o) {
 
     Tracker tv, tb;
     const std::size_t n = s.particles.size();
+    double ke_v = 0.0, ke_b = 0.0; // summed over the frames of the last second
+    std::int64_t ke_frames = 0;
     render(0);
     for (std::int64_t f = 1; f <= r.frames; ++f) {
         auto t0 = Clock::now();
@@ -139,6 +143,10 @@ CompareResult compare_scene(const Scene& s, const CompareOptions& o) {
         r.max_position_error = std::max(r.max_position_error, frame_max);
         tv.observe(s, t, xv, vb.velocities(), vb.overlap_stats());
         tb.observe(s, t, xb, b2.velocities(), b2.overlap_stats());
+        if (t >= static_cast<double>(r.frames) * r.frame_interval - kSettleWindow - 0.5 * r.frame_interval) {
+            ke_v += vb.kinetic_energy(), ke_b += b2.kinetic_energy();
+            ++ke_frames;
+        }
         render(f);
     }
     if (writer) writer->finish();
@@ -146,6 +154,12 @@ CompareResult compare_scene(const Scene& s, const CompareOptions& o) {
     const double end = static_cast<double>(r.frames) * r.frame_interval;
     tv.finish(s, r.frame_interval, end, xv, vb.kinetic_energy(), vb.overlap_stats());
     tb.finish(s, r.frame_interval, end, xb, b2.kinetic_energy(), b2.overlap_stats());
+    const auto moving = static_cast<double>(
+        std::count_if(s.particles.begin(), s.particles.end(), [](const ParticleDef& p) { return !p.fixed; }));
+    if (ke_frames > 0 && moving > 0) {
+        tv.stats.kinetic_per_circle_last_s_mean = ke_v / static_cast<double>(ke_frames) / moving;
+        tb.stats.kinetic_per_circle_last_s_mean = ke_b / static_cast<double>(ke_frames) / moving;
+    }
     r.verletbox = tv.stats;
     r.box2d = tb.stats;
     for (std::size_t i = 0; i < n; ++i) {
@@ -177,6 +191,8 @@ std::string compare_table(const Scene& s, const CompareResult& r) {
     out += fmt::format("| contacts | {} | {} |\n", v.overlaps.contacts, b.overlaps.contacts);
     out += fmt::format("| kinetic energy per circle | {:.3g} J | {:.3g} J |\n", v.kinetic_per_circle,
                        b.kinetic_per_circle);
+    out += fmt::format("| kinetic energy per circle, mean over the last second | {:.3g} J | {:.3g} J |\n",
+                       v.kinetic_per_circle_last_s_mean, b.kinetic_per_circle_last_s_mean);
     out += fmt::format("| centre-of-mass height | {:.4f} m | {:.4f} m |\n", v.com_height, b.com_height);
     out += fmt::format("| first contact | {} | {} |\n", t(v.first_contact), t(b.first_contact));
     out += fmt::format("| settled (rms speed < 1 cm/s from then on) | {} | {} |\n", t(v.settle_time), t(b.settle_time));
@@ -186,21 +202,23 @@ std::string compare_table(const Scene& s, const CompareResult& r) {
                                i, r.final_y_verletbox[i], r.final_y_box2d[i], r.final_error[i]);
     out += fmt::format("| largest distance between the engines, any frame, any circle | {:.4f} m | |\n",
                        r.max_position_error);
-    out += fmt::format("\nBox2D's limits behind differences: it leaves up to b2_linearSlop = {:.3g} m of overlap at "
-                       "rest, keeps circles {:.3g} m off its edges (b2_polygonRadius), and moves a body at most "
-                       "b2_maxTranslation = {:.3g} m per step; verletbox's relaxation has no slop or skin and damps "
-                       "contacts totally where Box2D's restitution is 0.\n",
-                       lim.linear_slop, lim.edge_skin, lim.max_translation);
+    out += fmt::format(
+        "\nBox2D's limits behind differences: it leaves up to b2_linearSlop = {:.3g} m of overlap at "
+        "rest, keeps circles {:.3g} m off its edges (b2_polygonRadius), and moves a body at most "
+        "b2_maxTranslation = {:.3g} m per step; verletbox's relaxation has no slop or skin. Both engines run "
+        "the scene's restitution and friction (circles do not rotate in either).\n",
+        lim.linear_slop, lim.edge_skin, lim.max_translation);
     return out;
 }
 
 std::string compare_json(const Scene& s, const CompareResult& r) {
     auto side = [](const EngineStats& e) {
         return fmt::format("{{\"wall_time_s\": {}, \"mean_overlap\": {}, \"max_overlap\": {}, \"contacts\": {}, "
-                           "\"kinetic_energy_per_circle\": {}, \"com_height\": {}, \"first_contact_s\": {}, "
-                           "\"settle_time_s\": {}}}",
+                           "\"kinetic_energy_per_circle\": {}, \"kinetic_energy_per_circle_last_s_mean\": {}, "
+                           "\"com_height\": {}, \"first_contact_s\": {}, \"settle_time_s\": {}}}",
                            e.wall_seconds, e.overlaps.mean_overlap, e.overlaps.max_overlap, e.overlaps.contacts,
-                           e.kinetic_per_circle, e.com_height, e.first_contact, e.settle_time);
+                           e.kinetic_per_circle, e.kinetic_per_circle_last_s_mean, e.com_height, e.first_contact,
+                           e.settle_time);
     };
     return fmt::format("{{\n  \"scene\": \"{}\",\n  \"frames\": {},\n  \"verletbox\": {},\n  \"box2d\": {},\n"
                        "  \"max_position_error\": {},\n  \"final_error\": [{}],\n  \"frame_error\": [{}]\n}}\n",

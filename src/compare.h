@@ -18,12 +18,13 @@ struct CompareOptions {
 
 /// One engine's side of the comparison.
 struct EngineStats {
-    double wall_seconds = 0.0;       // stepping only
-    OverlapStats overlaps;           // at the end
-    double kinetic_per_circle = 0.0; // J, at the end
-    double com_height = 0.0;         // mean y of the moving circles at the end, m
-    double first_contact = -1.0;     // s: first frame with a contact (pair or wall); -1: none
-    double settle_time = -1.0;       // s: from here on the rms speed stays below 1 cm/s; -1: not in the run
+    double wall_seconds = 0.0;                   // stepping only
+    OverlapStats overlaps;                       // at the end
+    double kinetic_per_circle = 0.0;             // J, at the end
+    double kinetic_per_circle_last_s_mean = 0.0; // J, mean over the frames of the last second
+    double com_height = 0.0;                     // mean y of the moving circles at the end, m
+    double first_contact = -1.0;                 // s: first frame with a contact (pair or wall); -1: none
+    double settle_time = -1.0;                   // s: from here on the rms speed stays below 1 cm/s; -1: not in the run
 };
 
 struct CompareResult {

@@ -39,7 +39,9 @@ Plan plan_for(bool quick) {
     if (quick)
         p.collisions = {{1, 4, 16}, {1, 4}, {4, 16}, 60, 1};
     else
-        p.collisions = {{1, 2, 4, 8, 16}, {1, 2, 4, 8}, {4, 6, 8, 12, 16}, 600, 1};
+        // 1800 frames (30 s): pile_5k has settled, so the last second's kinetic energy is a
+        // property of the settings, not of an avalanche in progress.
+        p.collisions = {{1, 2, 4, 8, 16}, {1, 2, 4, 8}, {4, 6, 8, 12, 16}, 1800, 1};
     return p;
 }
 
@@ -319,20 +321,22 @@ std::string collision_section(const ReportFolder& out, const Scene& pile, const 
                                          : fmt::format("{}x{}", r.substeps, r.passes);
     };
     std::string csv = "engine,substeps,passes,velocity_iterations,frames,ms_per_frame,mean_overlap,max_overlap,"
-                      "kinetic_energy,status,pareto_overlap,pareto_energy,label\n";
+                      "kinetic_energy,status,pareto_overlap,pareto_energy,label,kinetic_energy_last_s_mean\n";
     std::string md =
         "| engine | substeps × passes / velocity iterations | ms/frame | mean overlap (m) | max overlap (m) "
-        "| kinetic energy (J) | Pareto: overlap | energy |\n|---|---|---|---|---|---|---|---|\n";
+        "| kinetic energy at the end (J) | mean over the last second (J) | Pareto: overlap | energy (last second) "
+        "|\n|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : rows) {
-        csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.bench.engine, r.substeps, r.passes,
+        csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.bench.engine, r.substeps, r.passes,
                            r.velocity_iterations, r.bench.frames, csv_number(r.bench.ms_per_frame),
                            csv_number(r.bench.mean_overlap), csv_number(r.bench.max_overlap),
                            csv_number(r.bench.kinetic_energy), run_status_name(r.status), int(r.pareto_overlap),
-                           int(r.pareto_energy), label(r));
-        md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", r.bench.engine, label(r),
+                           int(r.pareto_energy), label(r), csv_number(r.bench.kinetic_energy_last_s_mean));
+        md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.bench.engine, label(r),
                           md_number(r.bench.ms_per_frame), md_number(r.bench.mean_overlap),
                           md_number(r.bench.max_overlap), md_number(r.bench.kinetic_energy),
-                          r.pareto_overlap ? "●" : "", r.pareto_energy ? "●" : "");
+                          md_number(r.bench.kinetic_energy_last_s_mean), r.pareto_overlap ? "●" : "",
+                          r.pareto_energy ? "●" : "");
     }
     out.write("collisions.csv", csv);
     auto front_csv = [&](bool CollisionSweepRow::*flag, const std::string& name) {
@@ -340,10 +344,10 @@ std::string collision_section(const ReportFolder& out, const Scene& pile, const 
         for (const auto& r : rows)
             if (r.*flag) f.push_back(&r);
         std::sort(f.begin(), f.end(), [](auto* a, auto* b) { return a->bench.ms_per_frame < b->bench.ms_per_frame; });
-        std::string s = "ms_per_frame,mean_overlap,kinetic_energy\n";
+        std::string s = "ms_per_frame,mean_overlap,kinetic_energy_last_s_mean\n";
         for (auto* r : f)
             s += fmt::format("{},{},{}\n", csv_number(r->bench.ms_per_frame), csv_number(r->bench.mean_overlap),
-                             csv_number(r->bench.kinetic_energy));
+                             csv_number(r->bench.kinetic_energy_last_s_mean));
         out.write(name, s);
     };
     front_csv(&CollisionSweepRow::pareto_overlap, "collisions_front_overlap.csv");
@@ -370,7 +374,8 @@ std::string collision_section(const ReportFolder& out, const Scene& pile, const 
                                        gp_string(front), col == 7 ? 2 : 3)}));
     };
     const std::string p1 = plot("collisions_overlap", 7, "mean overlap (m)", "collisions_front_overlap.csv");
-    const std::string p2 = plot("collisions_energy", 9, "kinetic energy left (J)", "collisions_front_energy.csv");
+    const std::string p2 =
+        plot("collisions_energy", 14, "kinetic energy, mean over the last second (J)", "collisions_front_energy.csv");
     return md + fmt::format("\nCSV: [`collisions.csv`](collisions.csv).\n\n![overlap against time]({})\n"
                             "![kinetic energy against time]({})\n\n",
                             p1, p2);

@@ -114,13 +114,16 @@ TEST_F(Cli, BenchPrintsCsvRows) {
     std::string line;
     std::getline(lines, line);
     EXPECT_EQ(line, "scene,particles,threads,frames,ms_per_frame,particle_substeps_per_s,mean_overlap,max_overlap,"
-                    "kinetic_energy");
+                    "kinetic_energy,kinetic_energy_last_s_mean");
     std::vector<std::string> accuracy;
     int rows = 0;
     while (std::getline(lines, line)) {
         ++rows;
         EXPECT_NE(line.find(",586,"), std::string::npos) << line; // 400 balls + 186 pegs
-        accuracy.push_back(line.substr(line.rfind(',', line.rfind(',', line.rfind(',') - 1) - 1)));
+        // The last four columns: mean and max overlap, kinetic energy at the end and settled.
+        std::size_t at = line.size();
+        for (int c = 0; c < 4; ++c) at = line.rfind(',', at - 1);
+        accuracy.push_back(line.substr(at));
     }
     EXPECT_EQ(rows, 4);
     for (const std::string& a : accuracy) EXPECT_EQ(a, accuracy.front());

@@ -246,7 +246,7 @@ TEST_F(Report, CollisionSweepIsCompleteAndItsFrontsAreNonDominated) {
     const Csv c = csv("collisions.csv");
     ASSERT_EQ(c.rows.size(), 3u * 2u + 2u); // quick: substeps {1,4,16} × passes {1,4}, Box2D at 4 and 16
     for (const auto& [flag, col] :
-         {std::pair{"pareto_overlap", "mean_overlap"}, std::pair{"pareto_energy", "kinetic_energy"}}) {
+         {std::pair{"pareto_overlap", "mean_overlap"}, std::pair{"pareto_energy", "kinetic_energy_last_s_mean"}}) {
         int on_front = 0;
         for (std::size_t i = 0; i < c.rows.size(); ++i) {
             bool dominated = false;
