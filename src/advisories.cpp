@@ -84,6 +84,22 @@ std::vector<std::string> describe(const Scene& s) {
                                   c->split == MassSplit::mass ? "mass" : "equal",
                                   c->broad_phase == BroadPhase::grid ? "grid" : "all-pairs",
                                   c->circles ? "" : ", circles off", c->window ? ", window clamp" : ""));
+        double e_lo = 1.0, e_hi = 0.0, mu_lo = 1e300, mu_hi = 0.0;
+        for (const ParticleDef& p : s.particles) {
+            e_lo = std::min(e_lo, p.restitution), e_hi = std::max(e_hi, p.restitution);
+            mu_lo = std::min(mu_lo, p.friction), mu_hi = std::max(mu_hi, p.friction);
+        }
+        auto span = [](double lo, double hi) {
+            return lo == hi ? fmt::format("{:g}", lo) : fmt::format("{:g}-{:g}", lo, hi);
+        };
+        if (c->response == ContactResponse::positions)
+            out.push_back("contacts: response positions (the slides: a push becomes speed; restitution and friction "
+                          "are not used)");
+        else
+            out.push_back(fmt::format("contacts: response velocity; restitution {} (walls {:g}, below {:g} m/s none), "
+                                      "friction {} (walls {:g}); pairs take the max e and the geometric mean of mu",
+                                      span(e_lo, e_hi), c->wall_restitution, c->restitution_threshold,
+                                      span(mu_lo, mu_hi), c->wall_friction));
     } else {
         out.push_back("collisions: none");
     }

@@ -294,5 +294,19 @@ TEST(Contacts, CheckWarnsAboutEqualSplitWithUnequalMasses) {
     for (const Advisory& a : advisories(s)) EXPECT_EQ(a.text.find("split"), std::string::npos) << a.text;
 }
 
+// `check` says what contacts do: the response, and the scene's restitution and friction.
+TEST(Contacts, CheckDescribesRestitutionAndFriction) {
+    auto line = [](const Scene& s) {
+        for (const std::string& l : describe(s))
+            if (l.rfind("contacts:", 0) == 0) return l;
+        return std::string();
+    };
+    EXPECT_NE(line(shipped("slide.toml")).find("friction 0.3 (walls 0.3)"), std::string::npos);
+    EXPECT_NE(line(shipped("bounce.toml")).find("restitution 0.8 (walls 0, below 1 m/s none)"), std::string::npos);
+    Scene slides = shipped("drop.toml");
+    slides.collisions->response = ContactResponse::positions;
+    EXPECT_NE(line(slides).find("response positions"), std::string::npos);
+}
+
 } // namespace
 } // namespace vbx
