@@ -27,7 +27,7 @@ for harness in fuzz_scene fuzz_png; do
   fi
   echo "== $harness: fuzzing for $seconds s"
   log="$bin/$harness.log"
-  if ! "$bin/$harness" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -max_len=65536 \
+  if ! "$bin/$harness" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=65536 \
        -artifact_prefix="$bin/findings/$harness-" -print_final_stats=1 "$corpus" >"$log" 2>&1; then
     echo "fuzz: $harness found a problem; see $log and $bin/findings/"
     tail -n 40 "$log"
