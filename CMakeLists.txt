@@ -76,6 +76,7 @@ add_library(verletbox_lib STATIC
   src/pendulum.cpp
   src/png_io.cpp
   src/png_stb_default.cpp
+  src/process.cpp
   src/reference_problems.cpp
   src/relax.cpp
   src/report.cpp

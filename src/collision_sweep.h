@@ -1,6 +1,7 @@
 #pragma once
 // A dense pile swept over substeps × relaxation passes, next to Box2D at its iteration counts
-// (MISSION §9): speed against the error a pile shows, overlap left and kinetic energy left.
+// (README "Speed against error: the report"): speed against the error a pile shows, overlap left and kinetic energy
+// left.
 #include <span>
 #include <string>
 #include <vector>

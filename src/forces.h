@@ -1,5 +1,5 @@
 #pragma once
-// The forces of MISSION §2, as plain data. Only what a scene declares is stored, and only what
+// The forces of README "Forces", as plain data. Only what a scene declares is stored, and only what
 // is stored is computed.
 #include <cstdint>
 #include <optional>

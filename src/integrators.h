@@ -1,5 +1,5 @@
 #pragma once
-// Time integrators of MISSION §1, written once for any system of generalised coordinates q
+// Time integrators of README "Integrators", written once for any system of generalised coordinates q
 // (the particle world's 2N coordinates, the pendulum's one angle) with q'' = A(t, q, q').
 //
 // A System provides
@@ -41,7 +41,7 @@ struct IntegratorSettings {
 
 std::string_view method_name(Method m);
 std::optional<Method> method_from_name(std::string_view name);
-/// All methods, in the order of the table in MISSION §1.
+/// All methods, in the order of the table in README "Integrators".
 std::span<const Method> all_methods();
 /// Global order of accuracy in x on a smooth problem the method suits.
 int method_order(Method m);

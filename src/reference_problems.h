@@ -1,7 +1,7 @@
 #pragma once
-// The report's reference problems (MISSION §9): scenes from scenes/ whose motion has a closed
-// form, and a runner that steps them with any integrator and step size through the same code
-// `verletbox run` uses (the World for particles, the angle system for the pendulum).
+// The report's reference problems (README "Speed against error: the report"): scenes from scenes/ whose motion has a
+// closed form, and a runner that steps them with any integrator and step size through the same code `verletbox run`
+// uses (the World for particles, the angle system for the pendulum).
 #include <cstdint>
 #include <memory>
 #include <string>

@@ -1,23 +1,21 @@
 #include "report_files.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "atomic_file.h"
+#include "process.h"
 
 namespace vbx {
 
 namespace fs = std::filesystem;
 
 ReportFolder::ReportFolder(std::string dir) : dir_(std::move(dir)) {
-    if (std::system("gnuplot --version >/dev/null 2>&1") != 0)
+    if (run_program({"gnuplot", "--version"}).exit_code != 0)
         throw std::runtime_error("report: gnuplot is not on PATH (Debian: apt-get install gnuplot-nox)");
-    if (dir_.find('\'') != std::string::npos)
-        throw std::runtime_error("report: the output folder's name must not contain a single quote");
     fs::create_directories(fs::path(dir_) / "plots");
 }
 
@@ -38,9 +36,10 @@ std::string ReportFolder::plot(const std::string& name, const std::string& scrip
     // gnuplot writes straight to its output, so it draws a copy of the script aimed at a
     // temporary name; the PNG is renamed into place only when gnuplot succeeded.
     write("plots/." + name + ".draw.gp", script_for(temp));
-    const std::string cmd = fmt::format("cd '{}' && gnuplot plots/.{}.draw.gp 2>plots/.{}.err", dir_, name, name);
-    const int rc = std::system(cmd.c_str());
     const fs::path base(dir_);
+    const int rc =
+        run_program({"gnuplot", "plots/." + name + ".draw.gp"}, dir_, (base / ("plots/." + name + ".err")).string())
+            .exit_code;
     fs::remove(base / ("plots/." + name + ".draw.gp"));
     if (rc != 0) {
         fs::remove(base / temp);

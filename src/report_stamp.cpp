@@ -8,6 +8,7 @@
 #include <fmt/chrono.h>
 #include <fmt/format.h>
 
+#include "process.h"
 #include "report.h"
 
 #ifndef VERLETBOX_CXX_FLAGS
@@ -33,13 +34,10 @@ std::string first_value(const std::string& path, const std::string& key) {
     return "unknown";
 }
 
-std::string command_output(const std::string& cmd) {
-    std::string out;
-    if (FILE* p = ::popen(cmd.c_str(), "r")) {
-        char buf[256];
-        while (std::fgets(buf, sizeof buf, p)) out += buf;
-        if (::pclose(p) != 0) out.clear();
-    }
+std::string git_describe() {
+    const ProcessResult git = run_program(
+        {"git", "-C", VERLETBOX_SOURCE_DIR, "describe", "--always", "--dirty", "--abbrev=12"}, "", "", true);
+    std::string out = git.exit_code == 0 ? git.output : std::string();
     while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
     return out.empty() ? "unknown (not a git checkout)" : out;
 }
@@ -59,8 +57,7 @@ BuildStamp build_stamp() {
     s.compiler = "unknown";
 #endif
     s.flags = VERLETBOX_CXX_FLAGS;
-    s.commit = command_output(
-        fmt::format("git -C '{}' describe --always --dirty --abbrev=12 2>/dev/null", VERLETBOX_SOURCE_DIR));
+    s.commit = git_describe();
     s.date = fmt::format("{:%Y-%m-%d %H:%M} UTC",
                          fmt::gmtime(std::chrono::system_clock::to_time_t(std::chrono::system_clock::now())));
     return s;

@@ -1,4 +1,4 @@
-// MISSION §3: the exact period (AGM form) against independent formulas, the slides' sign-change
+// README "Pendulum": the exact period (AGM form) against independent formulas, the slides' sign-change
 // period detector, and the numerical period of the angle system converging to the exact one.
 #include <gtest/gtest.h>
 
@@ -28,7 +28,8 @@ TEST(PendulumPeriod, AgmAgreesWithEllipticIntegral) {
     }
 }
 
-// MISSION §3's values: T/T₀ = 1.1803 at 90°, 3.90 at 179° (to the digits given).
+// Known values of the exact period (tables of the complete elliptic integral K): T/T₀ = 1.1803
+// at 90°, 3.90 at 179°.
 TEST(PendulumPeriod, KnownRatios) {
     const double t0 = pendulum_period_small_angle(1.0, 9.81);
     EXPECT_NEAR(pendulum_period_exact(1.0, 9.81, 90.0 * kDeg) / t0, 1.1803, 5e-5);
