@@ -295,8 +295,11 @@ std::vector<std::uint8_t> render_at(const Scene& s, double t, unsigned threads, 
 
 void render_frame_at(const Scene& s, double t, const std::string& png_path, unsigned threads, bool progress) {
     const RenderDef rd = s.render.value_or(RenderDef{});
+    AtomicFile out(png_path); // opened before the stepping, so an unwritable place fails at once
     const std::vector<std::uint8_t> rgba = render_at(s, t, threads, progress);
-    write_file_atomic(png_path, encode_png(rgba.data(), rd.width, rd.height));
+    const std::vector<std::uint8_t> png = encode_png(rgba.data(), rd.width, rd.height);
+    out.stream().write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+    out.commit();
 }
 
 namespace {
