@@ -92,6 +92,11 @@ void World::separate_initial_overlaps() {
 
 World::~World() = default;
 
+std::vector<double>* World::kept_velocity() {
+    const Method m = settings_.method;
+    return m == Method::leapfrog ? &state_.v_prev : velocity_is_state(m) ? &state_.v : nullptr;
+}
+
 void World::acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) {
     const ForceInputs in{x, v, mass_, fixed_};
     const bool springs = !forces_.springs.empty();
@@ -163,9 +168,7 @@ void World::relax_and_clamp(int passes) {
 // (x − x_prev)/h for the Verlet family; v + Δx/h for methods that keep v), per body in grid
 // order; then the contacts' velocity pass.
 void World::solve_contact_velocities() {
-    const Method m = settings_.method;
-    const bool verlet = !velocity_is_state(m) && m != Method::leapfrog;
-    const std::vector<double>& kept = m == Method::leapfrog ? state_.v_prev : state_.v;
+    const std::vector<double>* kept = kept_velocity();
     motion_.resize(size());
     parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
@@ -173,12 +176,12 @@ void World::solve_contact_velocities() {
             const Body& b = bodies_.body[k];
             const double x = state_.x[2 * i], y = state_.x[2 * i + 1]; // before the position passes
             double ax, ay;
-            if (verlet) {
+            if (!kept) {
                 ax = (x - state_.x_prev[2 * i]) / h_;
                 ay = (y - state_.x_prev[2 * i + 1]) / h_;
             } else {
-                ax = kept[2 * i];
-                ay = kept[2 * i + 1];
+                ax = (*kept)[2 * i];
+                ay = (*kept)[2 * i + 1];
             }
             motion_[k] = {ax + (b.x - x) / h_, ay + (b.y - y) / h_, ax, ay};
             if (contact_.material) material_k_[k] = material_[i];
@@ -191,9 +194,7 @@ void World::solve_contact_velocities() {
 }
 
 void World::scatter_with_velocities() {
-    const Method m = settings_.method;
-    const bool verlet = !velocity_is_state(m) && m != Method::leapfrog;
-    std::vector<double>& kept = m == Method::leapfrog ? state_.v_prev : state_.v;
+    std::vector<double>* kept = kept_velocity();
     parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
             const std::size_t i = bodies_.id[k];
@@ -201,12 +202,12 @@ void World::scatter_with_velocities() {
             const Motion& v = motion_[k];
             state_.x[2 * i] = b.x;
             state_.x[2 * i + 1] = b.y;
-            if (verlet) { // the velocity the next step uses is (x − x_prev)/h
+            if (!kept) { // the velocity the next step uses is (x − x_prev)/h
                 state_.x_prev[2 * i] = b.x - h_ * v.vx;
                 state_.x_prev[2 * i + 1] = b.y - h_ * v.vy;
             } else {
-                kept[2 * i] = v.vx;
-                kept[2 * i + 1] = v.vy;
+                (*kept)[2 * i] = v.vx;
+                (*kept)[2 * i + 1] = v.vy;
             }
         }
     });
@@ -226,8 +227,7 @@ void World::gather(const std::uint32_t* order) {
 void World::scatter() {
     // Positions moved by relaxation carry their velocity change with them: implicitly for the
     // Verlet family (x - x_prev), explicitly (v += Δx/h) for methods that keep v.
-    const Method m = settings_.method;
-    std::vector<double>* v = m == Method::leapfrog ? &state_.v_prev : velocity_is_state(m) ? &state_.v : nullptr;
+    std::vector<double>* v = kept_velocity();
     parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
             const std::size_t i = bodies_.id[k];

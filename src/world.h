@@ -59,6 +59,9 @@ private:
     void scatter();                  // bodies_ → state, carrying the velocity change
     void solve_contact_velocities(); // the velocity pass (ContactResponse::velocity)
     void scatter_with_velocities();  // bodies_ and motion_ → state
+    /// The velocity the method keeps as state (v_prev, v_{i-½}, for leapfrog; v for Euler, RK4,
+    /// velocity Verlet); null for the Verlet family, whose velocity is x − x_prev.
+    std::vector<double>* kept_velocity();
     void check_finite();
     template <class Fn>
     void parallel_chunks(std::size_t n, Fn&& fn);
