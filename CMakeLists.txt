@@ -57,42 +57,42 @@ if(VERLETBOX_SANITIZE)
 endif()
 
 add_library(verletbox_lib STATIC
-  src/advisories.cpp
-  src/atomic_file.cpp
-  src/bench.cpp
-  src/box2d_reference.cpp
-  src/collision_sweep.cpp
-  src/compare.cpp
-  src/contact.cpp
-  src/exact.cpp
-  src/forces.cpp
-  src/frame_draw.cpp
-  src/frame_output.cpp
-  src/gl_osmesa.cpp
-  src/grid.cpp
-  src/image_diff.cpp
-  src/integrators.cpp
-  src/output_paths.cpp
-  src/pendulum.cpp
-  src/png_io.cpp
-  src/png_stb_default.cpp
-  src/process.cpp
-  src/reference_problems.cpp
-  src/relax.cpp
-  src/report.cpp
-  src/report_files.cpp
-  src/report_stamp.cpp
-  src/render_gl.cpp
-  src/scene_fields.cpp
-  src/scene_load.cpp
-  src/scene_text.cpp
-  src/simulation.cpp
-  src/stability.cpp
-  src/thread_pool.cpp
-  src/work_precision.cpp
-  src/world.cpp
+  src/scene/advisories.cpp
+  src/io/atomic_file.cpp
+  src/report/bench.cpp
+  src/box2d/box2d_reference.cpp
+  src/report/collision_sweep.cpp
+  src/report/compare.cpp
+  src/core/contact.cpp
+  src/analysis/exact.cpp
+  src/core/forces.cpp
+  src/render/frame_draw.cpp
+  src/io/frame_output.cpp
+  src/render/gl_osmesa.cpp
+  src/core/grid.cpp
+  src/diff/image_diff.cpp
+  src/core/integrators.cpp
+  src/io/output_paths.cpp
+  src/core/pendulum.cpp
+  src/io/png_io.cpp
+  src/io/png_stb_default.cpp
+  src/io/process.cpp
+  src/analysis/reference_problems.cpp
+  src/core/relax.cpp
+  src/report/report.cpp
+  src/report/report_files.cpp
+  src/report/report_stamp.cpp
+  src/render/render_gl.cpp
+  src/scene/scene_fields.cpp
+  src/scene/scene_load.cpp
+  src/scene/scene_text.cpp
+  src/run/simulation.cpp
+  src/analysis/stability.cpp
+  src/core/thread_pool.cpp
+  src/analysis/work_precision.cpp
+  src/core/world.cpp
 )
-target_include_directories(verletbox_lib PUBLIC src)
+target_include_directories(verletbox_lib PUBLIC src/core src/scene src/io src/diff src/render src/box2d src/run src/analysis src/report)
 target_link_libraries(verletbox_lib PUBLIC verletbox_toml fmt::fmt
                                      PRIVATE verletbox_flags PkgConfig::OSMESA ZLIB::ZLIB stb_headers Threads::Threads box2d::box2d)
 
@@ -102,10 +102,10 @@ set(VERLETBOX_STAMP_FLAGS "${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_F
 if(VERLETBOX_SANITIZE)
   string(APPEND VERLETBOX_STAMP_FLAGS " -fsanitize=address,undefined")
 endif()
-set_source_files_properties(src/report_stamp.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(src/report/report_stamp.cpp PROPERTIES COMPILE_DEFINITIONS
   "VERLETBOX_CXX_FLAGS=\"${VERLETBOX_STAMP_FLAGS}\";VERLETBOX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
-add_executable(verletbox src/cli/main.cpp)
+add_executable(verletbox src/app/main.cpp)
 target_link_libraries(verletbox PRIVATE verletbox_lib CLI11::CLI11 verletbox_flags)
 
 if(VERLETBOX_BENCHMARKS)
