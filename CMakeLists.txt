@@ -90,9 +90,9 @@ add_library(verletbox_lib STATIC
   src/analysis/stability.cpp
   src/core/thread_pool.cpp
   src/analysis/work_precision.cpp
-  src/core/world.cpp
+  src/core/solver.cpp
 )
-target_include_directories(verletbox_lib PUBLIC src/core src/scene src/io src/diff src/render src/box2d src/run src/analysis src/report)
+target_include_directories(verletbox_lib PUBLIC include src/core src/scene src/io src/diff src/render src/box2d src/run src/analysis src/report)
 target_link_libraries(verletbox_lib PUBLIC verletbox_toml fmt::fmt
                                      PRIVATE verletbox_flags PkgConfig::OSMESA ZLIB::ZLIB stb_headers Threads::Threads box2d::box2d)
 

@@ -9,13 +9,13 @@
 
 #include "frame_draw.h"
 #include "grid.h"
-#include "image_diff.h"
+#include <verletbox/image_diff.h>
 #include "png_io.h"
 #include "relax.h"
 #include "render_gl.h"
-#include "scene_load.h"
+#include <verletbox/scene_load.h>
 #include "simulation.h"
-#include "world.h"
+#include "solver.h"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "image_diff.h"
+#include <verletbox/image_diff.h>
 #include "png_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -7,8 +7,8 @@
 #include <string_view>
 
 #include "advisories.h"
-#include "errors.h"
-#include "scene_load.h"
+#include <verletbox/errors.h>
+#include <verletbox/scene_load.h>
 #include "scene_text.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

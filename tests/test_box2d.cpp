@@ -9,7 +9,7 @@
 
 #include "box2d_reference.h"
 #include "compare.h"
-#include "scene_load.h"
+#include <verletbox/scene_load.h>
 #include "test_support.h"
 
 namespace vbx {

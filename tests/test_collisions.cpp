@@ -5,11 +5,11 @@
 #include <cmath>
 
 #include "advisories.h"
-#include "errors.h"
-#include "scene_load.h"
+#include <verletbox/errors.h>
+#include <verletbox/scene_load.h>
 #include "simulation.h"
 #include "test_support.h"
-#include "world.h"
+#include "solver.h"
 
 namespace vbx {
 namespace {

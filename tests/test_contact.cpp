@@ -11,10 +11,10 @@
 
 #include "advisories.h"
 #include "box2d_reference.h"
-#include "scene_load.h"
+#include <verletbox/scene_load.h>
 #include "simulation.h"
 #include "test_support.h"
-#include "world.h"
+#include "solver.h"
 
 namespace vbx {
 namespace {

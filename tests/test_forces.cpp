@@ -8,9 +8,9 @@
 #include <fmt/format.h>
 
 #include "forces.h"
-#include "scene_load.h"
+#include <verletbox/scene_load.h>
 #include "test_support.h"
-#include "world.h"
+#include "solver.h"
 
 namespace vbx {
 namespace {

@@ -12,9 +12,9 @@
 #include <set>
 #include <sstream>
 
-#include "image_diff.h"
+#include <verletbox/image_diff.h>
 #include "png_io.h"
-#include "scene_load.h"
+#include <verletbox/scene_load.h>
 #include "simulation.h"
 
 namespace vbx {

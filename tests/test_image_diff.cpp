@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "image_diff.h"
+#include <verletbox/image_diff.h>
 #include "render_gl.h"
 
 namespace vbx {

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "pendulum.h"
-#include "scene_load.h"
+#include <verletbox/scene_load.h>
 #include "simulation.h"
 #include "test_support.h"
 

@@ -8,8 +8,8 @@
 #include "frame_draw.h"
 #include "png_io.h"
 #include "render_gl.h"
-#include "scene_load.h"
-#include "world.h"
+#include <verletbox/scene_load.h>
+#include "solver.h"
 
 namespace vbx {
 namespace {

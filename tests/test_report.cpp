@@ -14,7 +14,7 @@
 #include "png_io.h"
 #include "reference_problems.h"
 #include "report.h"
-#include "scene_load.h"
+#include <verletbox/scene_load.h>
 #include "stability.h"
 #include "test_support.h"
 

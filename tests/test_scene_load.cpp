@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "errors.h"
-#include "scene_load.h"
+#include <verletbox/errors.h>
+#include <verletbox/scene_load.h>
 #include "test_support.h"
 
 namespace vbx {

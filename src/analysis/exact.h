@@ -1,7 +1,7 @@
 #pragma once
 // Closed-form solutions of the report's reference problems: the truths the work–precision
 // sweeps measure error against.
-#include "vec2.h"
+#include <verletbox/vec2.h>
 
 namespace vbx {
 

@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "errors.h"
-#include "world.h"
+#include <verletbox/errors.h>
+#include "solver.h"
 
 namespace vbx {
 

@@ -10,7 +10,7 @@
 #include "exact.h"
 #include "integrators.h"
 #include "pendulum.h"
-#include "scene.h"
+#include <verletbox/scene.h>
 
 namespace vbx {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "errors.h"
+#include <verletbox/errors.h>
 #include "fit.h"
 #include "stability.h"
 

@@ -20,13 +20,13 @@
 #include "bench.h"
 #include "box2d_reference.h"
 #include "compare.h"
-#include "errors.h"
+#include <verletbox/errors.h>
 #include "frame_output.h"
-#include "image_diff.h"
+#include <verletbox/image_diff.h>
 #include "output_paths.h"
 #include "png_io.h"
 #include "report.h"
-#include "scene_load.h"
+#include <verletbox/scene_load.h>
 #include "simulation.h"
 #include "thread_pool.h"
 

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "vec2.h"
+#include <verletbox/vec2.h>
 
 namespace vbx {
 

@@ -4,7 +4,7 @@
 #include <span>
 #include <vector>
 
-#include "vec2.h"
+#include <verletbox/vec2.h>
 
 namespace vbx {
 

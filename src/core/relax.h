@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "collision_def.h"
+#include <verletbox/collision_def.h>
 #include "grid.h"
 #include "thread_pool.h"
 

@@ -1,4 +1,4 @@
-#include "image_diff.h"
+#include <verletbox/image_diff.h>
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@
 
 #include <fmt/format.h>
 
-#include "errors.h"
+#include <verletbox/errors.h>
 
 namespace vbx {
 

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "world.h"
+#include "solver.h"
 
 namespace vbx {
 

@@ -4,7 +4,7 @@
 #include <span>
 
 #include "render_gl.h"
-#include "scene.h"
+#include <verletbox/scene.h>
 
 namespace vbx {
 

@@ -10,7 +10,7 @@
 #include "simulation.h"
 
 #include "box2d_reference.h"
-#include "world.h"
+#include "solver.h"
 
 namespace vbx {
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "scene.h"
+#include <verletbox/scene.h>
 
 namespace vbx {
 

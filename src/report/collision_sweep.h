@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "bench.h"
-#include "scene.h"
+#include <verletbox/scene.h>
 #include "work_precision.h"
 
 namespace vbx {

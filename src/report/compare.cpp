@@ -12,7 +12,7 @@
 #include "frame_output.h"
 #include "render_gl.h"
 #include "simulation.h"
-#include "world.h"
+#include "solver.h"
 
 namespace vbx {
 

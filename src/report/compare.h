@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "relax.h"
-#include "scene.h"
+#include <verletbox/scene.h>
 
 namespace vbx {
 

@@ -13,7 +13,7 @@
 
 #include "collision_sweep.h"
 #include "report_files.h"
-#include "scene_load.h"
+#include <verletbox/scene_load.h>
 #include "stability.h"
 #include "work_precision.h"
 

@@ -8,15 +8,15 @@
 #include <fmt/format.h>
 
 #include "atomic_file.h"
-#include "errors.h"
+#include <verletbox/errors.h>
 #include "frame_draw.h"
 #include "frame_output.h"
 #include "hash.h"
 #include "pendulum.h"
 #include "png_io.h"
 #include "render_gl.h"
-#include "scene_load.h"
-#include "world.h"
+#include <verletbox/scene_load.h>
+#include "solver.h"
 
 namespace vbx {
 

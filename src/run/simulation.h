@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "relax.h"
-#include "scene.h"
+#include <verletbox/scene.h>
 
 namespace vbx {
 

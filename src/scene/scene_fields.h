@@ -10,7 +10,7 @@
 
 #include <toml++/toml.h>
 
-#include "vec2.h"
+#include <verletbox/vec2.h>
 
 namespace vbx {
 

@@ -1,4 +1,4 @@
-#include "scene_load.h"
+#include <verletbox/scene_load.h>
 
 #include <cmath>
 #include <filesystem>
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "errors.h"
+#include <verletbox/errors.h>
 #include "rng.h"
 #include "scene_fields.h"
 #include "scene_text.h"

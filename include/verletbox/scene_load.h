@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "scene.h"
+#include <verletbox/scene.h>
 
 namespace vbx {
 

@@ -13,7 +13,7 @@
 #include "grid.h"
 #include "integrators.h"
 #include "relax.h"
-#include "scene.h"
+#include <verletbox/scene.h>
 #include "thread_pool.h"
 
 namespace vbx {

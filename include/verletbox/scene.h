@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "collision_def.h"
+#include <verletbox/collision_def.h>
 #include "forces.h"
 #include "integrators.h"
 #include "pendulum.h"
-#include "vec2.h"
+#include <verletbox/vec2.h>
 
 namespace vbx {
 

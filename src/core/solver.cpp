@@ -1,11 +1,11 @@
-#include "world.h"
+#include "solver.h"
 
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "constants.h"
-#include "errors.h"
+#include <verletbox/errors.h>
 #include "hash.h"
 
 namespace vbx {
