@@ -91,6 +91,7 @@ add_library(verletbox_lib STATIC
   src/core/thread_pool.cpp
   src/analysis/work_precision.cpp
   src/core/solver.cpp
+  src/core/world.cpp
 )
 target_include_directories(verletbox_lib PUBLIC include src/core src/scene src/io src/diff src/render src/box2d src/run src/analysis src/report)
 target_link_libraries(verletbox_lib PUBLIC verletbox_toml fmt::fmt

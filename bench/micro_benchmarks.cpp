@@ -7,15 +7,16 @@
 #include <memory>
 #include <string>
 
+#include <verletbox/image_diff.h>
+#include <verletbox/scene_load.h>
+#include <verletbox/world.h>
+
 #include "frame_draw.h"
 #include "grid.h"
-#include <verletbox/image_diff.h>
 #include "png_io.h"
 #include "relax.h"
 #include "render_gl.h"
-#include <verletbox/scene_load.h>
 #include "simulation.h"
-#include "solver.h"
 
 namespace {
 

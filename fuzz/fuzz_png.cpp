@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <verletbox/image_diff.h>
+
 #include "png_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -6,9 +6,10 @@
 #include <cstdint>
 #include <string_view>
 
-#include "advisories.h"
 #include <verletbox/errors.h>
 #include <verletbox/scene_load.h>
+
+#include "advisories.h"
 #include "scene_text.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -19,6 +19,7 @@ set(VERLETBOX_TESTS
   test_report
   test_safety
   test_contact
+  test_world_api
 )
 
 foreach(name IN LISTS VERLETBOX_TESTS)

@@ -7,9 +7,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <verletbox/scene_load.h>
+
 #include "box2d_reference.h"
 #include "compare.h"
-#include <verletbox/scene_load.h>
 #include "test_support.h"
 
 namespace vbx {

@@ -4,12 +4,13 @@
 
 #include <cmath>
 
-#include "advisories.h"
 #include <verletbox/errors.h>
 #include <verletbox/scene_load.h>
+#include <verletbox/world.h>
+
+#include "advisories.h"
 #include "simulation.h"
 #include "test_support.h"
-#include "solver.h"
 
 namespace vbx {
 namespace {

@@ -9,12 +9,13 @@
 #include <string>
 #include <vector>
 
+#include <verletbox/scene_load.h>
+#include <verletbox/world.h>
+
 #include "advisories.h"
 #include "box2d_reference.h"
-#include <verletbox/scene_load.h>
 #include "simulation.h"
 #include "test_support.h"
-#include "solver.h"
 
 namespace vbx {
 namespace {

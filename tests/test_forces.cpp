@@ -7,10 +7,11 @@
 
 #include <fmt/format.h>
 
-#include "forces.h"
 #include <verletbox/scene_load.h>
+#include <verletbox/world.h>
+
+#include "forces.h"
 #include "test_support.h"
-#include "solver.h"
 
 namespace vbx {
 namespace {

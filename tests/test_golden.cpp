@@ -13,8 +13,9 @@
 #include <sstream>
 
 #include <verletbox/image_diff.h>
-#include "png_io.h"
 #include <verletbox/scene_load.h>
+
+#include "png_io.h"
 #include "simulation.h"
 
 namespace vbx {

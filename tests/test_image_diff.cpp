@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <verletbox/image_diff.h>
+
 #include "render_gl.h"
 
 namespace vbx {

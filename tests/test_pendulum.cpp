@@ -7,8 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "pendulum.h"
 #include <verletbox/scene_load.h>
+
+#include "pendulum.h"
 #include "simulation.h"
 #include "test_support.h"
 

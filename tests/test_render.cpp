@@ -5,11 +5,12 @@
 #include <array>
 #include <cmath>
 
+#include <verletbox/scene_load.h>
+#include <verletbox/world.h>
+
 #include "frame_draw.h"
 #include "png_io.h"
 #include "render_gl.h"
-#include <verletbox/scene_load.h>
-#include "solver.h"
 
 namespace vbx {
 namespace {

@@ -11,10 +11,11 @@
 #include <string>
 #include <vector>
 
+#include <verletbox/scene_load.h>
+
 #include "png_io.h"
 #include "reference_problems.h"
 #include "report.h"
-#include <verletbox/scene_load.h>
 #include "stability.h"
 #include "test_support.h"
 

@@ -6,6 +6,7 @@
 
 #include <verletbox/errors.h>
 #include <verletbox/scene_load.h>
+
 #include "test_support.h"
 
 namespace vbx {

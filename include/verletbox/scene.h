@@ -1,29 +1,16 @@
 #pragma once
 // A scene as plain data: what a scene file declares, after validation. The CLI, the tests and
-// the benchmarks all start from here.
+// the benchmarks all start from here. A scene is a world definition (verletbox/world_def.h)
+// plus how long to run it, how to draw it, where to write it and how Box2D runs it.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <verletbox/collision_def.h>
-#include "forces.h"
-#include "integrators.h"
-#include "pendulum.h"
-#include <verletbox/vec2.h>
+#include <verletbox/pendulum_def.h>
+#include <verletbox/world_def.h>
 
 namespace vbx {
-
-struct ParticleDef {
-    Vec2 position;       // m
-    Vec2 velocity;       // m/s
-    double mass = 1.0;   // kg
-    double radius = 0.1; // m
-    std::uint32_t group = 0;
-    bool fixed = false;       // a static circle: never moves, feels no force
-    double restitution = 0.0; // e, 0–1: the share of approach speed a contact gives back
-    double friction = 0.0;    // μ ≥ 0: Coulomb friction at contacts (circles slide, never roll)
-};
 
 enum class ColorMode { particle, speed, group };
 
@@ -49,17 +36,11 @@ struct OutputDef {
     std::string summary_json; // empty: none
 };
 
-struct Scene {
-    std::string source = "<scene>";     // file name, for messages
-    double width = 10.0, height = 10.0; // world window [0, width] × [0, height], m, y up
-    double h = 0.01;                    // time step, s
-    double duration = 1.0;              // s
-    int substeps = 1;                   // steps per output frame
-    IntegratorSettings integrator;
-    std::vector<ParticleDef> particles;
-    ForceSet forces;
+struct Scene : WorldDef {
+    std::string source = "<scene>";      // file name, for messages
+    double duration = 1.0;               // s
+    int substeps = 1;                    // steps per output frame
     std::optional<PendulumDef> pendulum; // a 1-DOF angle scene instead of particles
-    std::optional<CollisionDef> collisions;
     std::optional<RenderDef> render;
     OutputDef output;
     Box2dDef box2d;

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include <verletbox/errors.h>
-#include "solver.h"
+#include <verletbox/world.h>
 
 namespace vbx {
 

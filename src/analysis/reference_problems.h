@@ -7,10 +7,11 @@
 #include <string>
 #include <vector>
 
+#include <verletbox/scene.h>
+
 #include "exact.h"
 #include "integrators.h"
 #include "pendulum.h"
-#include <verletbox/scene.h>
 
 namespace vbx {
 

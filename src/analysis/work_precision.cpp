@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <verletbox/errors.h>
+
 #include "fit.h"
 #include "stability.h"
 
@@ -142,9 +143,7 @@ OrderFit fit_order(std::span<const WorkPrecisionRow> rows, double scale) {
 }
 
 int expected_order(const IntegratorChoice& c) {
-    const bool verlet_family = c.method == Method::verlet || c.method == Method::verlet_backward ||
-                               c.method == Method::verlet_pc || c.method == Method::verlet_viscous;
-    if (verlet_family && c.start == VerletStart::slides) return 1;
+    if (method_info(c.method).verlet_family && c.start == VerletStart::slides) return 1;
     return method_order(c.method);
 }
 

@@ -15,18 +15,19 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <verletbox/errors.h>
+#include <verletbox/image_diff.h>
+#include <verletbox/scene_load.h>
+
 #include "advisories.h"
 #include "atomic_file.h"
 #include "bench.h"
 #include "box2d_reference.h"
 #include "compare.h"
-#include <verletbox/errors.h>
 #include "frame_output.h"
-#include <verletbox/image_diff.h>
 #include "output_paths.h"
 #include "png_io.h"
 #include "report.h"
-#include <verletbox/scene_load.h>
 #include "simulation.h"
 #include "thread_pool.h"
 

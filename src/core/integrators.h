@@ -12,47 +12,9 @@
 #include <string_view>
 #include <vector>
 
+#include <verletbox/integrator_def.h>
+
 namespace vbx {
-
-enum class Method {
-    euler,           // s_{i+1} = s_i + h s'(t_i, s_i)                                   order 1
-    verlet,          // x_{i+1} = 2x_i - x_{i-1} + h² A(t_i, x_i)                        order 2
-    verlet_backward, // v_i = (x_i - x_{i-1})/h, then the Verlet rule with A(t_i,x_i,v_i) order 1 in v
-    verlet_pc,       // predict v with a backward difference, correct with a central one order 2
-    verlet_viscous,  // x_{i+1} = x_i + (1-δ)(x_i - x_{i-1}) + h² A                      drag γ = δ/h
-    leapfrog,        // v_{i+½} = v_{i-½} + h A(t_i,x_i); x_{i+1} = x_i + h v_{i+½}       order 2
-    staggered,       // "método intercalado": explicit midpoint on half steps of h/2      order 2
-    rk4,             // classical Runge–Kutta, reference                                 order 4
-    velocity_verlet, // x += h v + h²/2 a; v += h/2 (a + a_new), reference               order 2
-};
-
-/// How the Verlet family makes x_1 from x_0 and v_0.
-enum class VerletStart {
-    slides,       // x_1 = x_0 + h v_0: first order (the projectile error is exactly g h t / 2)
-    second_order, // x_1 = x_0 + h v_0 + (h²/2) A(0, x_0, v_0)
-};
-
-struct IntegratorSettings {
-    Method method = Method::verlet;
-    VerletStart start = VerletStart::second_order;
-    double delta = 0.0;           // verlet-viscous: δ per step (dimensionless)
-    bool velocity_forces = false; // does A depend on v? (decided by the declared forces)
-};
-
-std::string_view method_name(Method m);
-std::optional<Method> method_from_name(std::string_view name);
-/// All methods, in the order of the table in README "Integrators".
-std::span<const Method> all_methods();
-/// Global order of accuracy in x on a smooth problem the method suits.
-int method_order(Method m);
-/// Whether the method has a velocity to give velocity-dependent forces.
-bool accepts_velocity_forces(Method m);
-/// Force evaluations per step once started.
-int evals_per_step(Method m);
-/// Largest stable h·ω on x'' = -ω² x (0 where no step is stable, as for Euler).
-double stability_limit(Method m);
-std::optional<VerletStart> verlet_start_from_name(std::string_view name);
-std::string_view verlet_start_name(VerletStart s);
 
 /// The integrator's memory of the past: what each method needs, nothing it does not.
 struct IntegratorState {
@@ -71,10 +33,6 @@ struct IntegratorState {
     /// Positions changed outside the integrator (collisions): drop cached accelerations.
     void positions_changed() { a_valid = false; }
 };
-
-/// True when `v` is part of the method's state at t; false for the Verlet family and leapfrog,
-/// whose velocity at t is reconstructed by sync_velocity().
-bool velocity_is_state(Method m);
 
 // ---------------------------------------------------------------------------------------------
 

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include <verletbox/collision_def.h>
+#include <verletbox/world.h> // OverlapStats
+
 #include "grid.h"
 #include "thread_pool.h"
 
@@ -53,13 +55,6 @@ void relax_pass_all_pairs(RelaxMode mode, RelaxBodies& b);
 /// Keep each moving circle inside [0, width] × [0, height]: its centre in [r, size - r], or at
 /// the middle where the circle is wider than the window.
 void clamp_to_window(RelaxBodies& b, double width, double height, ThreadPool& pool);
-
-struct OverlapStats {
-    std::size_t overlapping = 0; // pairs with ‖d‖ < r₁ + r₂
-    std::size_t contacts = 0;    // pairs with ‖d‖ < (r₁ + r₂)(1 + 1e-3): touching or overlapping
-    double max_overlap = 0.0, mean_overlap = 0.0;                   // m, over overlapping pairs
-    double max_overlap_fraction = 0.0, mean_overlap_fraction = 0.0; // overlap / min(r₁, r₂)
-};
 
 /// Overlap statistics over every pair the grid finds (each pair once), leaving out pairs of
 /// two static circles (pegs may overlap each other by design).

@@ -4,8 +4,9 @@
 
 #include <fmt/format.h>
 
-#include "constants.h"
 #include <verletbox/errors.h>
+
+#include "constants.h"
 #include "hash.h"
 
 namespace vbx {
@@ -13,23 +14,24 @@ namespace vbx {
 // Split [0, n) into contiguous chunks for the pool; each index is handled by exactly one task,
 // so results do not depend on the count.
 template <class Fn>
-void World::parallel_chunks(std::size_t n, Fn&& fn) {
+void Solver::parallel_chunks(std::size_t n, Fn&& fn) {
     const std::size_t tasks = std::min<std::size_t>(pool_->threads(), std::max<std::size_t>(1, n / 8192));
     pool_->run(tasks, [&](std::size_t t) { fn(t * n / tasks, (t + 1) * n / tasks); });
 }
 
-World::World(const Scene& scene, unsigned threads)
-    : settings_(scene.integrator), h_(scene.h), forces_(scene.forces), state_(2 * scene.particles.size()),
-      collisions_(scene.collisions), width_(scene.width), height_(scene.height),
+Solver::Solver(const WorldDef& def, unsigned threads)
+    : settings_(def.integrator), h_(def.h), forces_(def.forces), state_(2 * def.particles.size()),
+      collisions_(def.collisions), width_(def.width), height_(def.height),
       pool_(std::make_unique<ThreadPool>(std::max(1u, threads))) {
-    const std::size_t n = scene.particles.size();
+    settings_.velocity_forces = settings_.velocity_forces || forces_.needs_velocity();
+    const std::size_t n = def.particles.size();
     mass_.reserve(n);
     inv_mass_.reserve(n);
     radius_.reserve(n);
     group_.reserve(n);
     fixed_.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const ParticleDef& p = scene.particles[i];
+        const ParticleDef& p = def.particles[i];
         state_.x[2 * i] = p.position.x;
         state_.x[2 * i + 1] = p.position.y;
         state_.v[2 * i] = p.velocity.x;
@@ -56,10 +58,10 @@ World::World(const Scene& scene, unsigned threads)
         contact_.wall_mu = collisions_->wall_friction;
         contact_.h = h_;
         const bool any = contact_.wall_e > 0.0 || contact_.wall_mu > 0.0 ||
-                         std::any_of(scene.particles.begin(), scene.particles.end(),
+                         std::any_of(def.particles.begin(), def.particles.end(),
                                      [](const ParticleDef& p) { return p.restitution > 0.0 || p.friction > 0.0; });
         if (any) {
-            for (const ParticleDef& p : scene.particles) material_.push_back({p.restitution, p.friction});
+            for (const ParticleDef& p : def.particles) material_.push_back({p.restitution, p.friction});
             material_k_.resize(n);
             contact_.material = &material_k_;
         }
@@ -70,7 +72,7 @@ World::World(const Scene& scene, unsigned threads)
 // Circles placed overlapping are pushed apart before the first step, as positions only: they
 // start where they touch, at the velocities the scene gave them. Without this the first step's
 // push would be speed (two circles 0.25 m into each other would fly apart).
-void World::separate_initial_overlaps() {
+void Solver::separate_initial_overlaps() {
     if (!collisions_->circles || size() < 2) return;
     const bool grid = collisions_->broad_phase == BroadPhase::grid;
     for (int pass = 0; pass < kMaxInitialSeparationPasses; ++pass) {
@@ -90,14 +92,14 @@ void World::separate_initial_overlaps() {
     }
 }
 
-World::~World() = default;
+Solver::~Solver() = default;
 
-std::vector<double>* World::kept_velocity() {
+std::vector<double>* Solver::kept_velocity() {
     const Method m = settings_.method;
     return m == Method::leapfrog ? &state_.v_prev : velocity_is_state(m) ? &state_.v : nullptr;
 }
 
-void World::acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) {
+void Solver::acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) {
     const ForceInputs in{x, v, mass_, fixed_};
     const bool springs = !forces_.springs.empty();
     // Per-particle forces in parallel ranges; springs (two particles each) after, in order.
@@ -122,13 +124,13 @@ void World::acceleration(double t, std::span<const double> x, std::span<const do
     });
 }
 
-void World::step() {
+void Solver::step() {
     integrate();
     if (collisions_) resolve_collisions();
     check_finite();
 }
 
-void World::integrate() {
+void Solver::integrate() {
     auto loop = [this](std::size_t n, auto&& fn) { parallel_chunks(n, fn); };
     vbx::step(settings_, h_, *this, state_, loop);
     velocity_synced_ = velocity_is_state(settings_.method);
@@ -136,7 +138,7 @@ void World::integrate() {
 
 // The collision stage: bin the circles, copy them out in grid order (neighbours close in
 // memory), relax and clamp `passes` times, and write the moved positions back.
-void World::resolve_collisions() {
+void Solver::resolve_collisions() {
     const CollisionDef& c = *collisions_;
     const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
     if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
@@ -150,7 +152,7 @@ void World::resolve_collisions() {
     scatter_with_velocities();
 }
 
-void World::relax_and_clamp(int passes) {
+void Solver::relax_and_clamp(int passes) {
     const CollisionDef& c = *collisions_;
     const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
     for (int pass = 0; pass < passes; ++pass) {
@@ -167,7 +169,7 @@ void World::relax_and_clamp(int passes) {
 // ṽ, the velocity before the position passes, and v, the velocity they leave (PBD's
 // (x − x_prev)/h for the Verlet family; v + Δx/h for methods that keep v), per body in grid
 // order; then the contacts' velocity pass.
-void World::solve_contact_velocities() {
+void Solver::solve_contact_velocities() {
     const std::vector<double>* kept = kept_velocity();
     motion_.resize(size());
     parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
@@ -193,7 +195,7 @@ void World::solve_contact_velocities() {
         velocity_pass_all_pairs(bodies_, motion_, contact_, collisions_->circles);
 }
 
-void World::scatter_with_velocities() {
+void Solver::scatter_with_velocities() {
     std::vector<double>* kept = kept_velocity();
     parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
@@ -214,7 +216,7 @@ void World::scatter_with_velocities() {
     state_.positions_changed();
 }
 
-void World::gather(const std::uint32_t* order) {
+void Solver::gather(const std::uint32_t* order) {
     parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
             const std::uint32_t i = order ? order[k] : static_cast<std::uint32_t>(k);
@@ -224,7 +226,7 @@ void World::gather(const std::uint32_t* order) {
     });
 }
 
-void World::scatter() {
+void Solver::scatter() {
     // Positions moved by relaxation carry their velocity change with them: implicitly for the
     // Verlet family (x - x_prev), explicitly (v += Δx/h) for methods that keep v.
     std::vector<double>* v = kept_velocity();
@@ -243,12 +245,12 @@ void World::scatter() {
     state_.positions_changed();
 }
 
-OverlapStats World::overlap_stats() {
+OverlapStats Solver::overlap_stats() {
     if (!collisions_ || !collisions_->circles) return {};
     return overlap_stats_of(state_.x, radius_, fixed_, pool_.get());
 }
 
-void World::check_finite() {
+void Solver::check_finite() {
     // A coordinate that is NaN, infinite, or far past any valid scene (scene coordinates are
     // limited to 1e9 m) stops the run. Checked per chunk in parallel, named only when found.
     auto runaway = [](double q) { return !(std::abs(q) < 1e150); };
@@ -270,7 +272,7 @@ void World::check_finite() {
     }
 }
 
-std::span<const double> World::velocities() {
+std::span<const double> Solver::velocities() {
     if (velocity_synced_) return state_.v;
     velocity_synced_ = true;
     if (!collisions_ || state_.step == 0) {
@@ -289,7 +291,7 @@ std::span<const double> World::velocities() {
     return state_.v;
 }
 
-double World::kinetic_energy() {
+double Solver::kinetic_energy() {
     const auto v = velocities();
     double e = 0.0;
     for (std::size_t i = 0; i < size(); ++i)
@@ -297,9 +299,9 @@ double World::kinetic_energy() {
     return e;
 }
 
-double World::potential_energy() const { return vbx::potential_energy(forces_, {state_.x, {}, mass_, fixed_}); }
+double Solver::potential_energy() const { return vbx::potential_energy(forces_, {state_.x, {}, mass_, fixed_}); }
 
-std::string World::state_hash() {
+std::string Solver::state_hash() {
     StateHash hash;
     hash.add(state_.x);
     hash.add(velocities());

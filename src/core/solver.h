@@ -1,5 +1,6 @@
 #pragma once
-// The particle world: flat arrays indexed by particle id, advanced by World::step().
+// The solver behind vbx::World (verletbox/world.h): the particle world's flat arrays indexed by
+// particle id, the grid and the contact passes, advanced by Solver::step().
 #include <cstdint>
 #include <span>
 #include <string>
@@ -8,21 +9,22 @@
 #include <memory>
 #include <optional>
 
+#include <verletbox/world_def.h>
+
 #include "contact.h"
 #include "forces.h"
 #include "grid.h"
 #include "integrators.h"
 #include "relax.h"
-#include <verletbox/scene.h>
 #include "thread_pool.h"
 
 namespace vbx {
 
-class World {
+class Solver {
 public:
-    /// `threads`: worker threads for the collision stages (results do not depend on it).
-    explicit World(const Scene& scene, unsigned threads = 1);
-    ~World();
+    /// `def` already checked (check_world_def). `threads`: workers for the parallel stages.
+    Solver(const WorldDef& def, unsigned threads);
+    ~Solver();
 
     /// One step h: integrate the declared forces, relax overlaps and clamp to the window (when
     /// the scene declares collisions), then check that the state is finite.

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "solver.h"
+#include <verletbox/world.h>
 
 namespace vbx {
 
@@ -67,7 +67,7 @@ double speed_scale(const Scene& s) {
     return std::max(v, 1.0);
 }
 
-FrameDraw frame_for_world(const Scene& s, World& w, double pixel) {
+FrameDraw frame_for_world(const Scene& s, const World& w, double pixel) {
     const bool speed = s.render && s.render->color == ColorMode::speed;
     return frame_for_state(s, w.positions(), speed ? w.velocities() : std::span<const double>{}, pixel);
 }

@@ -3,8 +3,9 @@
 // the renderer, coloured by particle, by speed or by group.
 #include <span>
 
-#include "render_gl.h"
 #include <verletbox/scene.h>
+
+#include "render_gl.h"
 
 namespace vbx {
 
@@ -12,7 +13,7 @@ class World;
 
 /// The particle world at its current state. `pixel` is the size of one pixel in metres (markers
 /// for anchors are drawn a few pixels wide whatever the zoom).
-FrameDraw frame_for_world(const Scene& scene, World& world, double pixel);
+FrameDraw frame_for_world(const Scene& scene, const World& world, double pixel);
 /// The scene's circles at the given positions (2N; velocities may be empty unless the colour
 /// mode is speed): used for the Box2D side of a comparison.
 FrameDraw frame_for_state(const Scene& scene, std::span<const double> xy, std::span<const double> v, double pixel);

@@ -9,8 +9,9 @@
 
 #include "simulation.h"
 
+#include <verletbox/world.h>
+
 #include "box2d_reference.h"
-#include "solver.h"
 
 namespace vbx {
 

@@ -6,8 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "bench.h"
 #include <verletbox/scene.h>
+
+#include "bench.h"
 #include "work_precision.h"
 
 namespace vbx {

@@ -7,12 +7,13 @@
 
 #include <fmt/format.h>
 
+#include <verletbox/world.h>
+
 #include "box2d_reference.h"
 #include "frame_draw.h"
 #include "frame_output.h"
 #include "render_gl.h"
 #include "simulation.h"
-#include "solver.h"
 
 namespace vbx {
 

@@ -11,9 +11,10 @@
 
 #include <fmt/format.h>
 
+#include <verletbox/scene_load.h>
+
 #include "collision_sweep.h"
 #include "report_files.h"
-#include <verletbox/scene_load.h>
 #include "stability.h"
 #include "work_precision.h"
 

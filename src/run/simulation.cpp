@@ -7,16 +7,18 @@
 
 #include <fmt/format.h>
 
-#include "atomic_file.h"
 #include <verletbox/errors.h>
+#include <verletbox/scene_load.h>
+#include <verletbox/world.h>
+
+#include "atomic_file.h"
 #include "frame_draw.h"
 #include "frame_output.h"
 #include "hash.h"
+#include "integrators.h"
 #include "pendulum.h"
 #include "png_io.h"
 #include "render_gl.h"
-#include <verletbox/scene_load.h>
-#include "solver.h"
 
 namespace vbx {
 

@@ -7,8 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "relax.h"
 #include <verletbox/scene.h>
+
+#include "relax.h"
 
 namespace vbx {
 

@@ -48,9 +48,7 @@ std::vector<std::string> describe(const Scene& s) {
     std::vector<std::string> out;
     const IntegratorSettings& in = s.integrator;
     std::string method = fmt::format("integrator: {}", method_name(in.method));
-    if (in.method == Method::verlet || in.method == Method::verlet_backward || in.method == Method::verlet_pc ||
-        in.method == Method::verlet_viscous)
-        method += fmt::format(" (start: {})", verlet_start_name(in.start));
+    if (method_info(in.method).verlet_family) method += fmt::format(" (start: {})", verlet_start_name(in.start));
     if (in.method == Method::verlet_viscous)
         method += fmt::format(", delta = {:g} (gamma = {:g}/s)", in.delta, in.delta / s.h);
     out.push_back(method);

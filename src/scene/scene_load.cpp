@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <verletbox/errors.h>
+
 #include "rng.h"
 #include "scene_fields.h"
 #include "scene_text.h"

@@ -1,0 +1,66 @@
+#pragma once
+// The forces of README "Forces", as plain data: what a scene or a program declares. Only what is
+// declared is stored, and only what is stored is computed. Adding a force kind: its struct and
+// ForceSet member here, its term in forces.cpp, its keys in the scene reader.
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <verletbox/vec2.h>
+
+namespace vbx {
+
+enum class WindField {
+    uniform, // v_w = velocity
+    gust,    // v_w(t) = velocity · (1 + amplitude · sin(2π frequency t))
+    shear,   // v_w(x) = velocity · y / scale   (a boundary layer: still at y = 0)
+};
+
+/// f_w = c v_w(t, x): the slides' wind, independent of the particle's own velocity.
+struct Wind {
+    WindField field = WindField::uniform;
+    Vec2 velocity;          // m/s
+    double c = 1.0;         // N·s/m
+    double amplitude = 0.0; // gust: relative amplitude
+    double frequency = 0.0; // gust: Hz
+    double scale = 1.0;     // shear: height at which v_w = velocity, m
+};
+
+/// f_d = -k ‖v‖ⁿ v/‖v‖, zero at v = 0.
+struct Drag {
+    double k = 0.0; // N·(s/m)ⁿ
+    double n = 2.0;
+};
+
+/// Hooke spring from a fixed anchor to one particle: f = -[K_s(‖l‖ - r) + K_d (l'·l)/‖l‖] l/‖l‖,
+/// l = x - anchor, l' = v (K_d = 0 is the slides' undamped spring).
+struct AnchorSpring {
+    std::uint32_t particle = 0;
+    Vec2 anchor;
+    double ks = 0.0, rest = 0.0, kd = 0.0;
+};
+
+/// Damped spring between particles a and b: f_a as above with l = x_a - x_b, l' = v_a - v_b;
+/// f_b = -f_a.
+struct Spring {
+    std::uint32_t a = 0, b = 0;
+    double ks = 0.0, rest = 0.0, kd = 0.0;
+};
+
+struct ForceSet {
+    std::optional<Vec2> gravity; // g, m/s²: f = m g
+    std::vector<Wind> winds;
+    std::optional<Drag> drag;
+    std::optional<double> viscosity; // c: f = -c v
+    std::vector<AnchorSpring> anchors;
+    std::vector<Spring> springs;
+
+    bool empty() const;
+    /// Does any declared force read the velocity? (decides which integrators may run it)
+    bool needs_velocity() const;
+};
+
+std::string_view wind_field_name(WindField f);
+
+} // namespace vbx

@@ -1,0 +1,65 @@
+#pragma once
+// The time integrators a world can use, as data: their names, and the one table that says what
+// each method is (README "Integrators"). The code that steps them is private to the core.
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace vbx {
+
+enum class Method {
+    euler,           // s_{i+1} = s_i + h s'(t_i, s_i)                                   order 1
+    verlet,          // x_{i+1} = 2x_i - x_{i-1} + h² A(t_i, x_i)                        order 2
+    verlet_backward, // v_i = (x_i - x_{i-1})/h, then the Verlet rule with A(t_i,x_i,v_i) order 1 in v
+    verlet_pc,       // predict v with a backward difference, correct with a central one order 2
+    verlet_viscous,  // x_{i+1} = x_i + (1-δ)(x_i - x_{i-1}) + h² A                      drag γ = δ/h
+    leapfrog,        // v_{i+½} = v_{i-½} + h A(t_i,x_i); x_{i+1} = x_i + h v_{i+½}       order 2
+    staggered,       // "método intercalado": explicit midpoint on half steps of h/2      order 2
+    rk4,             // classical Runge–Kutta, reference                                 order 4
+    velocity_verlet, // x += h v + h²/2 a; v += h/2 (a + a_new), reference               order 2
+};
+
+/// How the Verlet family makes x_1 from x_0 and v_0.
+enum class VerletStart {
+    slides,       // x_1 = x_0 + h v_0: first order (the projectile error is exactly g h t / 2)
+    second_order, // x_1 = x_0 + h v_0 + (h²/2) A(0, x_0, v_0)
+};
+
+struct IntegratorSettings {
+    Method method = Method::verlet;
+    VerletStart start = VerletStart::second_order;
+    double delta = 0.0;           // verlet-viscous: δ per step (dimensionless)
+    bool velocity_forces = false; // does A depend on v? (decided by the declared forces)
+};
+
+/// One row of the integrator table: everything the rest of the code asks about a method.
+/// Adding a method: its enum value and row (integrators.cpp), its update (integrators.h step()).
+struct MethodInfo {
+    Method method;
+    std::string_view name;  // as scene files and flags spell it
+    int order;              // global order of accuracy in x on a smooth problem the method suits
+    int evals;              // force evaluations per step once started
+    bool velocity_forces;   // has a velocity to give forces that read it
+    bool velocity_is_state; // v at t is state (else reconstructed from x - x_prev or v_{i-½})
+    bool verlet_family;     // x_{i+1} from x_i and x_{i-1}: starts from x_0, v_0 (VerletStart)
+    int memory;             // state vectors of 2N kept between steps (x counted)
+    double stable_h_omega;  // largest stable h·ω on x'' = -ω² x (0: none, as for Euler)
+};
+
+/// The table, in the order of README "Integrators".
+std::span<const MethodInfo> methods();
+const MethodInfo& method_info(Method m);
+std::optional<Method> method_from_name(std::string_view name);
+std::optional<VerletStart> verlet_start_from_name(std::string_view name);
+std::string_view verlet_start_name(VerletStart s);
+
+// Shorthands for one column of the table.
+std::span<const Method> all_methods(); // the table's order
+inline std::string_view method_name(Method m) { return method_info(m).name; }
+inline int method_order(Method m) { return method_info(m).order; }
+inline int evals_per_step(Method m) { return method_info(m).evals; }
+inline bool accepts_velocity_forces(Method m) { return method_info(m).velocity_forces; }
+inline bool velocity_is_state(Method m) { return method_info(m).velocity_is_state; }
+inline double stability_limit(Method m) { return method_info(m).stable_h_omega; }
+
+} // namespace vbx

@@ -1,0 +1,69 @@
+#pragma once
+// The particle world (README "How it works"): flat arrays indexed by particle id, advanced one
+// step h at a time. Results depend on the definition alone, never on the thread count.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+#include <verletbox/world_def.h>
+
+namespace vbx {
+
+/// Overlaps and contacts of a state, over every pair once, leaving out pairs of two static
+/// circles (pegs may overlap each other by design).
+struct OverlapStats {
+    std::size_t overlapping = 0; // pairs with ‖d‖ < r₁ + r₂
+    std::size_t contacts = 0;    // pairs with ‖d‖ < (r₁ + r₂)(1 + 1e-3): touching or overlapping
+    double max_overlap = 0.0, mean_overlap = 0.0;                   // m, over overlapping pairs
+    double max_overlap_fraction = 0.0, mean_overlap_fraction = 0.0; // overlap / min(r₁, r₂)
+};
+
+class Solver;
+
+class World {
+public:
+    /// Throws std::invalid_argument with check_world_def()'s reason when `def` cannot make a
+    /// world. `threads`: workers for the parallel stages (1 or more; results do not depend on it).
+    explicit World(const WorldDef& def, unsigned threads = 1);
+    ~World();
+    World(World&&) noexcept;
+    World& operator=(World&&) noexcept;
+
+    /// One step h: integrate the declared forces, resolve contacts and clamp to the window (when
+    /// the definition has collisions), then check that the state is finite (RunError if not).
+    void step();
+    /// `count` steps.
+    void step(std::int64_t count);
+
+    std::size_t size() const;
+    double time() const;
+    std::int64_t steps_taken() const;
+    std::int64_t force_evaluations() const; // integration work, from the start
+    unsigned threads() const;
+
+    std::span<const double> positions() const; // 2N: x0 y0 x1 y1 …, m
+    /// Velocities at the current time, 2N, m/s. For methods that do not carry v (the Verlet
+    /// family, leapfrog) it is reconstructed on first read after a step, second-order accurate,
+    /// with one force evaluation that is not counted as integration work and changes nothing
+    /// of the motion.
+    std::span<const double> velocities() const;
+    std::span<const double> masses() const;      // N, kg
+    std::span<const double> radii() const;       // N, m
+    std::span<const std::uint8_t> fixed() const; // N: 1 for static circles
+
+    double kinetic_energy() const;   // J
+    double potential_energy() const; // J: gravity and springs (wind and drag have none)
+    /// Overlaps and contacts of the current state (all zero without collisions).
+    OverlapStats overlap_stats() const;
+    /// FNV-1a over the raw bits of positions and velocities at the current time, 16 hex digits.
+    std::string state_hash() const;
+
+    /// q'' = f(t, x, v)/m for any state (2N each): the system the integrators advance.
+    void acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) const;
+
+private:
+    std::unique_ptr<Solver> solver_;
+};
+
+} // namespace vbx
