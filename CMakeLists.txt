@@ -64,7 +64,7 @@ add_library(verletbox_lib STATIC
   src/report/collision_sweep.cpp
   src/report/compare.cpp
   src/core/contact.cpp
-  src/analysis/exact.cpp
+  src/exact/exact.cpp
   src/core/forces.cpp
   src/render/frame_draw.cpp
   src/io/frame_output.cpp
@@ -93,7 +93,7 @@ add_library(verletbox_lib STATIC
   src/core/solver.cpp
   src/core/world.cpp
 )
-target_include_directories(verletbox_lib PUBLIC include src/core src/scene src/io src/diff src/render src/box2d src/run src/analysis src/report)
+target_include_directories(verletbox_lib PUBLIC include src/core src/scene src/io src/diff src/render src/box2d src/run src/analysis src/exact src/report)
 target_link_libraries(verletbox_lib PUBLIC verletbox_toml fmt::fmt
                                      PRIVATE verletbox_flags PkgConfig::OSMESA ZLIB::ZLIB stb_headers Threads::Threads box2d::box2d)
 
