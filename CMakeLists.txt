@@ -19,6 +19,7 @@ find_package(ZLIB REQUIRED)
 find_package(box2d 2.4 REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
+include(GNUInstallDirs)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # stb is used as headers only (each implementation compiled once in png_io.cpp or
 # png_stb_default.cpp), so only its include directory is taken.
@@ -56,46 +57,64 @@ if(VERLETBOX_SANITIZE)
   target_link_options(verletbox_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
-add_library(verletbox_lib STATIC
-  src/scene/advisories.cpp
-  src/io/atomic_file.cpp
-  src/report/bench.cpp
-  src/box2d/box2d_reference.cpp
-  src/report/collision_sweep.cpp
-  src/report/compare.cpp
-  src/core/contact.cpp
-  src/exact/exact.cpp
-  src/core/forces.cpp
-  src/render/frame_draw.cpp
-  src/io/frame_output.cpp
-  src/render/gl_osmesa.cpp
-  src/core/grid.cpp
-  src/diff/image_diff.cpp
-  src/core/integrators.cpp
-  src/io/output_paths.cpp
-  src/core/pendulum.cpp
-  src/io/png_io.cpp
-  src/io/png_stb_default.cpp
-  src/io/process.cpp
-  src/analysis/reference_problems.cpp
-  src/core/relax.cpp
-  src/report/report.cpp
-  src/report/report_files.cpp
-  src/report/report_stamp.cpp
-  src/render/render_gl.cpp
-  src/scene/scene_fields.cpp
-  src/scene/scene_load.cpp
-  src/scene/scene_text.cpp
-  src/run/simulation.cpp
-  src/analysis/stability.cpp
-  src/core/thread_pool.cpp
-  src/analysis/work_precision.cpp
-  src/core/solver.cpp
-  src/core/world.cpp
-)
-target_include_directories(verletbox_lib PUBLIC include src/core src/scene src/io src/diff src/render src/box2d src/run src/analysis src/exact src/report)
-target_link_libraries(verletbox_lib PUBLIC verletbox_toml fmt::fmt
-                                     PRIVATE verletbox_flags PkgConfig::OSMESA ZLIB::ZLIB stb_headers Threads::Threads box2d::box2d)
+# One library per layer (README "How it is built"). A layer sees the headers of what it links and
+# nothing else: its own folder is on its include path, and so on the path of every layer that
+# links it. The public headers (include/verletbox/) are the only ones installed.
+add_library(verletbox_api INTERFACE)
+target_include_directories(verletbox_api INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(verletbox_api INTERFACE cxx_std_20)
+
+# verletbox_layer(NAME FOLDER SOURCES... [PUBLIC deps...] [PRIVATE deps...])
+function(verletbox_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(verletbox_${name} STATIC ${L_SOURCES})
+  add_library(verletbox::${name} ALIAS verletbox_${name})
+  set_target_properties(verletbox_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(verletbox_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/${name}>)
+  target_link_libraries(verletbox_${name} PUBLIC verletbox_api ${L_PUBLIC} PRIVATE verletbox_flags ${L_PRIVATE})
+endfunction()
+
+verletbox_layer(core
+  SOURCES src/core/contact.cpp src/core/forces.cpp src/core/grid.cpp src/core/integrators.cpp
+          src/core/pendulum.cpp src/core/relax.cpp src/core/solver.cpp src/core/thread_pool.cpp
+          src/core/world.cpp
+  PUBLIC Threads::Threads
+  PRIVATE fmt::fmt)
+# The closed forms and the order fit: the independent truths of the integrator tests, and the
+# analysis's reference. Apart from analysis so that core's tests need nothing else.
+verletbox_layer(exact SOURCES src/exact/exact.cpp PUBLIC verletbox_core)
+verletbox_layer(scene
+  SOURCES src/scene/advisories.cpp src/scene/scene_fields.cpp src/scene/scene_load.cpp src/scene/scene_text.cpp
+  PUBLIC verletbox_core
+  PRIVATE verletbox_toml fmt::fmt)
+verletbox_layer(io
+  SOURCES src/io/atomic_file.cpp src/io/frame_output.cpp src/io/output_paths.cpp src/io/png_io.cpp
+          src/io/png_stb_default.cpp src/io/process.cpp
+  PUBLIC Threads::Threads
+  PRIVATE fmt::fmt ZLIB::ZLIB stb_headers)
+verletbox_layer(diff SOURCES src/diff/image_diff.cpp)
+verletbox_layer(render
+  SOURCES src/render/frame_draw.cpp src/render/gl_osmesa.cpp src/render/render_gl.cpp
+  PUBLIC verletbox_core verletbox_scene
+  PRIVATE PkgConfig::OSMESA)
+verletbox_layer(box2d
+  SOURCES src/box2d/box2d_reference.cpp
+  PUBLIC verletbox_core verletbox_scene
+  PRIVATE box2d::box2d)
+verletbox_layer(run
+  SOURCES src/run/simulation.cpp
+  PUBLIC verletbox_core verletbox_scene verletbox_io verletbox_render
+  PRIVATE fmt::fmt)
+verletbox_layer(analysis
+  SOURCES src/analysis/reference_problems.cpp src/analysis/stability.cpp src/analysis/work_precision.cpp
+  PUBLIC verletbox_exact verletbox_scene
+  PRIVATE fmt::fmt)
+verletbox_layer(report
+  SOURCES src/report/bench.cpp src/report/collision_sweep.cpp src/report/compare.cpp src/report/report.cpp
+          src/report/report_files.cpp src/report/report_stamp.cpp
+  PUBLIC verletbox_run verletbox_analysis verletbox_box2d verletbox_io
+  PRIVATE fmt::fmt)
 
 # The report stamps the flags it was built with and the commit of this source tree.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" VERLETBOX_BUILD_TYPE_UPPER)
@@ -107,19 +126,19 @@ set_source_files_properties(src/report/report_stamp.cpp PROPERTIES COMPILE_DEFIN
   "VERLETBOX_CXX_FLAGS=\"${VERLETBOX_STAMP_FLAGS}\";VERLETBOX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 add_executable(verletbox src/app/main.cpp)
-target_link_libraries(verletbox PRIVATE verletbox_lib CLI11::CLI11 verletbox_flags)
+target_link_libraries(verletbox PRIVATE verletbox_report verletbox_diff CLI11::CLI11 fmt::fmt verletbox_flags)
 
 if(VERLETBOX_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(micro_benchmarks bench/micro_benchmarks.cpp)
-  target_link_libraries(micro_benchmarks PRIVATE verletbox_lib verletbox_flags benchmark::benchmark)
+  target_link_libraries(micro_benchmarks PRIVATE verletbox_run verletbox_diff verletbox_flags benchmark::benchmark)
   target_compile_definitions(micro_benchmarks PRIVATE VERLETBOX_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 endif()
 
 if(VERLETBOX_FUZZ)
   foreach(name fuzz_scene fuzz_png)
     add_executable(${name} fuzz/${name}.cpp)
-    target_link_libraries(${name} PRIVATE verletbox_lib verletbox_flags)
+    target_link_libraries(${name} PRIVATE verletbox_scene verletbox_io verletbox_flags)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

@@ -1,30 +1,36 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Each test and the smallest set of layers it needs (test_support.h's closed forms are `exact`).
 set(VERLETBOX_TESTS
-  test_integrators
-  test_forces
-  test_pendulum
-  test_scene_load
-  test_world
-  test_cli
-  test_relax
-  test_collisions
-  test_render
-  test_box2d
-  test_image_diff
-  test_golden
-  test_exact
-  test_stability
-  test_report
-  test_safety
-  test_contact
-  test_world_api
+  "test_integrators:core,exact"
+  "test_exact:exact"
+  "test_relax:core"
+  "test_forces:scene,exact"
+  "test_scene_load:scene,exact"
+  "test_world_api:scene,exact"
+  "test_pendulum:run,exact"
+  "test_world:run,exact"
+  "test_collisions:run,exact"
+  "test_contact:run,box2d,exact"
+  "test_render:render,io"
+  "test_image_diff:diff,render"
+  "test_golden:run,diff"
+  "test_box2d:report,exact"
+  "test_stability:analysis"
+  "test_report:report,exact"
+  "test_cli:io,exact"
+  "test_safety:io,exact"
 )
 
-foreach(name IN LISTS VERLETBOX_TESTS)
+foreach(entry IN LISTS VERLETBOX_TESTS)
+  string(REPLACE ":" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 layers)
+  string(REPLACE "," ";" layers "${layers}")
+  list(TRANSFORM layers PREPEND verletbox::)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE verletbox_lib verletbox_flags GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${layers} verletbox_flags GTest::gtest_main fmt::fmt)
   target_compile_definitions(${name} PRIVATE
     VERLETBOX_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
     VERLETBOX_EXE="$<TARGET_FILE:verletbox>"
