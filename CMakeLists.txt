@@ -20,7 +20,13 @@ find_package(box2d 2.4 REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 include(GNUInstallDirs)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# The GL back ends are loaded at run time (dlopen), so only their headers are needed to build.
+pkg_check_modules(OSMESA REQUIRED osmesa)
+option(VERLETBOX_EGL "Build the EGL surfaceless back end (--gl egl) when libEGL's headers are found" ON)
+find_path(VERLETBOX_EGL_INCLUDE_DIR EGL/egl.h)
+if(VERLETBOX_EGL AND VERLETBOX_EGL_INCLUDE_DIR)
+  set(VERLETBOX_HAVE_EGL ON)
+endif()
 # stb is used as headers only (each implementation compiled once in png_io.cpp or
 # png_stb_default.cpp), so only its include directory is taken.
 pkg_check_modules(STB REQUIRED stb)
@@ -95,9 +101,15 @@ verletbox_layer(io
   PRIVATE fmt::fmt ZLIB::ZLIB stb_headers)
 verletbox_layer(diff SOURCES src/diff/image_diff.cpp)
 verletbox_layer(render
-  SOURCES src/render/frame_draw.cpp src/render/gl_osmesa.cpp src/render/render_gl.cpp
+  SOURCES src/render/frame_draw.cpp src/render/frame_renderer.cpp src/render/gl_context.cpp
+          src/render/gl_osmesa.cpp src/render/render_gl.cpp $<$<BOOL:${VERLETBOX_HAVE_EGL}>:src/render/gl_egl.cpp>
   PUBLIC verletbox_core verletbox_scene
-  PRIVATE PkgConfig::OSMESA)
+  PRIVATE ${CMAKE_DL_LIBS})
+target_include_directories(verletbox_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+if(VERLETBOX_HAVE_EGL)
+  target_include_directories(verletbox_render SYSTEM PRIVATE ${VERLETBOX_EGL_INCLUDE_DIR})
+  target_compile_definitions(verletbox_render PRIVATE VERLETBOX_HAVE_EGL=1)
+endif()
 verletbox_layer(box2d
   SOURCES src/box2d/box2d_reference.cpp
   PUBLIC verletbox_core verletbox_scene

@@ -15,7 +15,7 @@ set(VERLETBOX_TESTS
   "test_contact:run,box2d,exact"
   "test_render:render,io"
   "test_image_diff:diff,render"
-  "test_golden:run,diff"
+  "test_golden:run,diff,render"
   "test_box2d:report,exact"
   "test_stability:analysis"
   "test_report:report,exact"

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include <verletbox/image_diff.h>
+#include <verletbox/render.h>
 #include <verletbox/scene_load.h>
 
 #include "png_io.h"
@@ -47,13 +48,18 @@ std::vector<Golden> goldens() {
 
 class GoldenFrame : public ::testing::TestWithParam<Golden> {};
 
-TEST_P(GoldenFrame, MatchesReference) {
-    const Golden& g = GetParam();
+Scene golden_scene(const Golden& g) {
     Scene scene = load_scene_file(std::string(VERLETBOX_SOURCE_DIR) + "/" + g.scene);
     RenderDef render = scene.render.value_or(RenderDef{});
     render.width = g.width;
     render.height = g.height;
     scene.render = render;
+    return scene;
+}
+
+TEST_P(GoldenFrame, MatchesReference) {
+    const Golden& g = GetParam();
+    const Scene scene = golden_scene(g);
     Rgba8Image actual{g.width, g.height, render_at(scene, g.time, 2)};
 
     Rgba8Image reference;
@@ -77,6 +83,25 @@ TEST_P(GoldenFrame, MatchesReference) {
                       << r.max_channel_delta << ")\n  reference " << ref_path << "\n  actual    " << actual_path
                       << "\n  diff      " << diff_path << "\n  if the change is intended: tools/update-goldens";
     }
+}
+
+// The EGL back end draws the same bytes as OSMesa (README "How it is built"): both render into
+// the same RGBA8 framebuffer object with the same rasteriser, so no tolerance is needed.
+TEST_P(GoldenFrame, EglAndOsMesaGiveTheSameBytes) {
+    if (!gl_backend_built(GlBackend::egl)) GTEST_SKIP() << "built without the EGL back end";
+    const Golden& g = GetParam();
+    const Scene scene = golden_scene(g);
+    const std::vector<std::uint8_t> osmesa = render_at(scene, g.time, 2, false, GlBackend::osmesa);
+    const std::vector<std::uint8_t> egl = render_at(scene, g.time, 2, false, GlBackend::egl);
+    ASSERT_EQ(osmesa.size(), egl.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < osmesa.size(); ++i) differ += osmesa[i] != egl[i];
+    EXPECT_EQ(differ, 0u) << g.name << ": bytes that differ between the back ends";
+    // Not a blank pair: the frame shows the scene (more than the background colour).
+    std::size_t lit = 0;
+    for (std::size_t i = 0; i < egl.size(); i += 4)
+        lit += egl[i] != egl[0] || egl[i + 1] != egl[1] || egl[i + 2] != egl[2];
+    EXPECT_GT(lit, 50u) << g.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Goldens, GoldenFrame, ::testing::ValuesIn(goldens()),

@@ -9,12 +9,9 @@
 #include <string>
 #include <vector>
 
-namespace vbx {
+#include <verletbox/image.h>
 
-struct Rgba8Image {
-    int width = 0, height = 0;
-    std::vector<std::uint8_t> rgba; // top row first
-};
+namespace vbx {
 
 struct DiffOptions {
     double threshold = 0.1;           // 0 (exact) … 1, on the YIQ delta as pixelmatch scales it

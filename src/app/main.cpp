@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -17,6 +18,7 @@
 
 #include <verletbox/errors.h>
 #include <verletbox/image_diff.h>
+#include <verletbox/render.h>
 #include <verletbox/scene_load.h>
 
 #include "advisories.h"
@@ -57,6 +59,7 @@ int check(const std::string& path) {
 
 struct RunArgs {
     std::string scene, state_csv, summary_json, out_dir, video;
+    vbx::GlBackend gl = vbx::GlBackend::osmesa;
     std::optional<double> duration;
     unsigned threads = 0; // 0: all hardware threads
     bool quiet = false, overwrite = false;
@@ -79,10 +82,21 @@ void prepare_frame_folder(const std::string& dir, bool overwrite) {
 const CLI::Validator kFinite(
     [](std::string& text) {
         char* end = nullptr;
+
         const double v = std::strtod(text.c_str(), &end);
         return std::isfinite(v) ? std::string() : "'" + text + "' is not a finite number";
     },
     "FINITE");
+
+// --gl osmesa|egl: the names of the back ends this build has.
+CLI::Option* add_gl_option(CLI::App* cmd, vbx::GlBackend& gl) {
+    std::map<std::string, vbx::GlBackend> names;
+    for (vbx::GlBackend b : {vbx::GlBackend::osmesa, vbx::GlBackend::egl})
+        if (vbx::gl_backend_built(b)) names.emplace(vbx::gl_backend_name(b), b);
+    return cmd->add_option("--gl", gl, "OpenGL back end for frames: osmesa (default) or egl")
+        ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
+        ->option_text("osmesa|egl");
+}
 
 unsigned thread_count(unsigned asked) { return asked == 0 ? vbx::ThreadPool::hardware_threads() : asked; }
 
@@ -240,6 +254,7 @@ int run(RunArgs args) {
     options.threads = thread_count(args.threads);
     options.frames_dir = args.out_dir;
     options.video = args.video;
+    options.gl = args.gl;
     if (!args.video.empty() && !vbx::VideoPipe::available()) {
         fmt::print(stderr, "verletbox: --video needs ffmpeg on PATH (Debian: apt-get install ffmpeg)\n");
         return kExitScene;
@@ -299,6 +314,7 @@ int main(int argc, char** argv) {
     run_cmd->add_option("--video", run_args.video, "Render frames into a video file through ffmpeg");
     run_cmd->add_option("--threads", run_args.threads, "Threads for the collision stages (default: all)")
         ->check(CLI::Range(1u, 256u));
+    add_gl_option(run_cmd, run_args.gl);
     run_cmd->add_flag("--quiet,-q", run_args.quiet, "No progress line and no closing summary line");
     run_cmd->add_flag("--overwrite", run_args.overwrite, "Remove the frames an earlier run left in the --out folder");
 
@@ -328,6 +344,8 @@ int main(int argc, char** argv) {
     frame_cmd->add_option("--time", frame_time, "Time to render, s (default 0)")->check(kFinite & CLI::Range(0.0, 1e9));
     frame_cmd->add_option("--out", frame_out, "PNG file to write")->required();
     int frame_width = 0, frame_height = 0;
+    vbx::GlBackend frame_gl = vbx::GlBackend::osmesa;
+    add_gl_option(frame_cmd, frame_gl);
     frame_cmd->add_option("--width", frame_width, "Image width, pixels (default: the scene's)")
         ->check(CLI::Range(16, 16384));
     frame_cmd->add_option("--height", frame_height, "Image height, pixels (default: the scene's)")
@@ -356,6 +374,8 @@ int main(int argc, char** argv) {
     compare_cmd->add_option("--threads", compare_threads, "verletbox's threads (default: all)")
         ->check(CLI::Range(1u, 256u));
     bool compare_overwrite = false;
+    vbx::GlBackend compare_gl = vbx::GlBackend::osmesa;
+    add_gl_option(compare_cmd, compare_gl);
     compare_cmd->add_flag("--overwrite", compare_overwrite,
                           "Remove the frames an earlier run left in the --out folder");
 
@@ -408,6 +428,7 @@ int main(int argc, char** argv) {
             options.frames = compare_frames;
             options.out_dir = compare_out;
             options.threads = thread_count(compare_threads);
+            options.gl = compare_gl;
             const vbx::CompareResult result = vbx::compare_scene(scene, options);
             fmt::print("{}", vbx::compare_table(scene, result));
             if (json_file) {
@@ -428,7 +449,7 @@ int main(int argc, char** argv) {
             paths.file(frame_out, "--out");
             paths.prepare();
             vbx::render_frame_at(scene, frame_time, frame_out, vbx::ThreadPool::hardware_threads(),
-                                 ::isatty(STDERR_FILENO) != 0);
+                                 ::isatty(STDERR_FILENO) != 0, frame_gl);
             return 0;
         }
     } catch (const vbx::SceneError& e) {

@@ -1,5 +1,7 @@
 #include "png_io.h"
 
+#include <verletbox/png.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -240,6 +242,20 @@ bool read_png(const std::string& path, std::vector<std::uint8_t>& rgba, int& wid
     }
     ::close(fd);
     return ok && decode_png(bytes.data(), bytes.size(), rgba, width, height, error, limits);
+}
+
+void write_png(const Rgba8Image& image, const std::string& path) {
+    if (image.width <= 0 || image.height <= 0 ||
+        image.rgba.size() != 4u * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
+        throw std::runtime_error(path + ": the image's size does not match its pixels");
+    write_file_atomic(path, encode_png(image.rgba.data(), image.width, image.height));
+}
+
+Rgba8Image read_png(const std::string& path) {
+    Rgba8Image image;
+    std::string error;
+    if (!read_png(path, image.rgba, image.width, image.height, error)) throw std::runtime_error(path + ": " + error);
+    return image;
 }
 
 } // namespace vbx

@@ -1,19 +1,46 @@
+// The OSMesa back end. libOSMesa is loaded when the first context is made.
 #include <cstring>
 #include <stdexcept>
 
-#define GL_GLEXT_PROTOTYPES
-#include <GL/gl.h>
-#include <GL/osmesa.h>
+#include "gl_context.h" // first: GL's headers with their prototypes (gl_api.h)
 
-#include "gl_context.h"
+#include <GL/osmesa.h>
 
 namespace vbx {
 
 namespace {
 
+// The entry points used, loaded from libOSMesa.so.8 once per process (never unloaded: Mesa's
+// threads may outlive a context).
+struct OsMesa {
+    decltype(&::OSMesaCreateContextAttribs) CreateContextAttribs;
+    decltype(&::OSMesaMakeCurrent) MakeCurrent;
+    decltype(&::OSMesaPixelStore) PixelStore;
+    decltype(&::OSMesaDestroyContext) DestroyContext;
+    decltype(&::OSMesaGetProcAddress) GetProcAddress;
+
+    static const OsMesa& get() {
+        static const OsMesa api = [] {
+            static const char* const names[] = {"libOSMesa.so.8", "libOSMesa.so"};
+            static const SharedLibrary& lib = *new SharedLibrary(names); // kept to the end of the process
+            return OsMesa{lib.symbol<decltype(&::OSMesaCreateContextAttribs)>("OSMesaCreateContextAttribs"),
+                          lib.symbol<decltype(&::OSMesaMakeCurrent)>("OSMesaMakeCurrent"),
+                          lib.symbol<decltype(&::OSMesaPixelStore)>("OSMesaPixelStore"),
+                          lib.symbol<decltype(&::OSMesaDestroyContext)>("OSMesaDestroyContext"),
+                          lib.symbol<decltype(&::OSMesaGetProcAddress)>("OSMesaGetProcAddress")};
+        }();
+        return api;
+    }
+};
+
+GlProc osmesa_proc(const char* name) { return reinterpret_cast<GlProc>(OsMesa::get().GetProcAddress(name)); }
+
 class OsMesaContext final : public GlContext {
 public:
-    OsMesaContext(int width, int height) : GlContext(width, height), buffer_(4u * width * height) {
+    // OSMesa needs a buffer of its own to make the context current; frames are drawn into the
+    // shared framebuffer object instead (GlContext::init), so it is 1 × 1.
+    OsMesaContext(int width, int height) : GlContext(width, height, "OSMesa"), buffer_(4) {
+        const OsMesa& os = OsMesa::get();
         const int attribs[] = {OSMESA_FORMAT,
                                OSMESA_RGBA,
                                OSMESA_DEPTH_BITS,
@@ -29,27 +56,17 @@ public:
                                OSMESA_CONTEXT_MINOR_VERSION,
                                3,
                                0};
-        ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
+        ctx_ = os.CreateContextAttribs(attribs, nullptr);
         if (!ctx_) throw std::runtime_error("OSMesa could not create an OpenGL 3.3 core context");
-        if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
-            OSMesaDestroyContext(ctx_);
+        if (!os.MakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+            os.DestroyContext(ctx_);
             throw std::runtime_error("OSMesa could not make its context current");
         }
-        // Row 0 of the buffer is the top of the image, as in a PNG (OSMesa's default is y up).
-        OSMesaPixelStore(OSMESA_Y_UP, 0);
+        init(&osmesa_proc);
     }
-    ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }
-
-    void read_rgba(std::vector<std::uint8_t>& out) override {
-        glFinish(); // llvmpipe renders in threads: wait for them before reading the buffer
-        out.resize(buffer_.size());
-        std::memcpy(out.data(), buffer_.data(), buffer_.size());
-    }
-
-    std::string describe() const override {
-        const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-        const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-        return std::string("OSMesa, OpenGL ") + (version ? version : "?") + ", " + (renderer ? renderer : "?");
+    ~OsMesaContext() override {
+        release();
+        OsMesa::get().DestroyContext(ctx_);
     }
 
 private:

@@ -4,9 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#define GL_GLEXT_PROTOTYPES
-#include <GL/gl.h>
-#include <GL/glext.h>
+#include "gl_api.h"
+#include "gl_context.h"
 
 namespace vbx {
 
@@ -74,44 +73,46 @@ out vec4 frag;
 void main() { frag = vcolor; }
 )";
 
-GLuint compile(GLenum type, const char* src) {
-    const GLuint s = glCreateShader(type);
-    glShaderSource(s, 1, &src, nullptr);
-    glCompileShader(s);
+GLuint compile(const GlApi& gl, GLenum type, const char* src) {
+    const GLuint s = gl.CreateShader(type);
+    gl.ShaderSource(s, 1, &src, nullptr);
+    gl.CompileShader(s);
     GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
     if (!ok) {
         char log[2048];
-        glGetShaderInfoLog(s, sizeof log, nullptr, log);
+        gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
         throw std::runtime_error(std::string("GL shader does not compile: ") + log);
     }
     return s;
 }
 
-GLuint program(const char* vs, const char* fs) {
-    const GLuint p = glCreateProgram(), v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
-    glAttachShader(p, v);
-    glAttachShader(p, f);
-    glLinkProgram(p);
-    glDeleteShader(v);
-    glDeleteShader(f);
+GLuint program(const GlApi& gl, const char* vs, const char* fs) {
+    const GLuint p = gl.CreateProgram(), v = compile(gl, GL_VERTEX_SHADER, vs), f = compile(gl, GL_FRAGMENT_SHADER, fs);
+    gl.AttachShader(p, v);
+    gl.AttachShader(p, f);
+    gl.LinkProgram(p);
+    gl.DeleteShader(v);
+    gl.DeleteShader(f);
     GLint ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
     if (!ok) throw std::runtime_error("GL program does not link");
     return p;
 }
 
-void set_view(GLuint prog, double scale, double ox, double oy, int w, int h) {
-    glUseProgram(prog);
-    glUniform1f(glGetUniformLocation(prog, "scale"), static_cast<float>(scale));
-    glUniform2f(glGetUniformLocation(prog, "offset"), static_cast<float>(ox), static_cast<float>(oy));
-    glUniform2f(glGetUniformLocation(prog, "viewport"), static_cast<float>(w), static_cast<float>(h));
+void set_view(const GlApi& gl, GLuint prog, double scale, double ox, double oy, int w, int h) {
+    gl.UseProgram(prog);
+    gl.Uniform1f(gl.GetUniformLocation(prog, "scale"), static_cast<float>(scale));
+    gl.Uniform2f(gl.GetUniformLocation(prog, "offset"), static_cast<float>(ox), static_cast<float>(oy));
+    gl.Uniform2f(gl.GetUniformLocation(prog, "viewport"), static_cast<float>(w), static_cast<float>(h));
 }
 
 } // namespace
 
-Renderer::Renderer(int width, int height, double world_w, double world_h, std::uint32_t background_rgb)
-    : ctx_(make_osmesa_context(width, height)) {
+Renderer::Renderer(int width, int height, double world_w, double world_h, std::uint32_t background_rgb,
+                   GlBackend backend)
+    : ctx_(make_gl_context(backend, width, height)) {
+    const GlApi& gl = ctx_->gl();
     // Keep the world's aspect ratio: the window fills the image in one direction, centred.
     scale_ = std::min(width / world_w, height / world_h);
     off_x_ = 0.5 * (width - scale_ * world_w);
@@ -120,61 +121,64 @@ Renderer::Renderer(int width, int height, double world_w, double world_h, std::u
     background_[1] = static_cast<float>((background_rgb >> 8) & 0xff) / 255.0f;
     background_[2] = static_cast<float>(background_rgb & 0xff) / 255.0f;
 
-    circle_prog_ = program(kCircleVs, kCircleFs);
-    line_prog_ = program(kLineVs, kLineFs);
-    set_view(circle_prog_, scale_, off_x_, off_y_, width, height);
-    set_view(line_prog_, scale_, off_x_, off_y_, width, height);
+    circle_prog_ = program(gl, kCircleVs, kCircleFs);
+    line_prog_ = program(gl, kLineVs, kLineFs);
+    set_view(gl, circle_prog_, scale_, off_x_, off_y_, width, height);
+    set_view(gl, line_prog_, scale_, off_x_, off_y_, width, height);
 
     const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1}; // a triangle strip
-    glGenVertexArrays(1, &vao_circles_);
-    glBindVertexArray(vao_circles_);
-    glGenBuffers(1, &quad_vbo_);
-    glBindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
-    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glGenBuffers(1, &circle_vbo_);
-    glBindBuffer(GL_ARRAY_BUFFER, circle_vbo_);
+    gl.GenVertexArrays(1, &vao_circles_);
+    gl.BindVertexArray(vao_circles_);
+    gl.GenBuffers(1, &quad_vbo_);
+    gl.BindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
+    gl.BufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    gl.GenBuffers(1, &circle_vbo_);
+    gl.BindBuffer(GL_ARRAY_BUFFER, circle_vbo_);
     const auto stride = static_cast<GLsizei>(sizeof(DrawCircle));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(DrawCircle, x)));
-    glVertexAttribDivisor(1, 1);
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<void*>(offsetof(DrawCircle, rgba)));
-    glVertexAttribDivisor(2, 1);
-    glEnableVertexAttribArray(3);
-    glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(DrawCircle, ring)));
-    glVertexAttribDivisor(3, 1);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(DrawCircle, x)));
+    gl.VertexAttribDivisor(1, 1);
+    gl.EnableVertexAttribArray(2);
+    gl.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                           reinterpret_cast<void*>(offsetof(DrawCircle, rgba)));
+    gl.VertexAttribDivisor(2, 1);
+    gl.EnableVertexAttribArray(3);
+    gl.VertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(DrawCircle, ring)));
+    gl.VertexAttribDivisor(3, 1);
 
-    glGenVertexArrays(1, &vao_lines_);
-    glBindVertexArray(vao_lines_);
-    glGenBuffers(1, &line_vbo_);
-    glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+    gl.GenVertexArrays(1, &vao_lines_);
+    gl.BindVertexArray(vao_lines_);
+    gl.GenBuffers(1, &line_vbo_);
+    gl.BindBuffer(GL_ARRAY_BUFFER, line_vbo_);
     // A DrawLine is two vertices of (x, y) each followed by the same colour: lay them out as
     // x0 y0 x1 y1 rgba, read with a stride per vertex of 8 bytes of position and a shared colour.
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 12, nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, 12, reinterpret_cast<void*>(8));
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 12, nullptr);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, 12, reinterpret_cast<void*>(8));
 
-    glViewport(0, 0, width, height);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    gl.Viewport(0, 0, width, height);
+    gl.Enable(GL_BLEND);
+    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
 }
 
 Renderer::~Renderer() {
-    glDeleteBuffers(1, &quad_vbo_);
-    glDeleteBuffers(1, &circle_vbo_);
-    glDeleteBuffers(1, &line_vbo_);
-    glDeleteVertexArrays(1, &vao_circles_);
-    glDeleteVertexArrays(1, &vao_lines_);
-    glDeleteProgram(circle_prog_);
-    glDeleteProgram(line_prog_);
+    const GlApi& gl = ctx_->gl();
+    gl.DeleteBuffers(1, &quad_vbo_);
+    gl.DeleteBuffers(1, &circle_vbo_);
+    gl.DeleteBuffers(1, &line_vbo_);
+    gl.DeleteVertexArrays(1, &vao_circles_);
+    gl.DeleteVertexArrays(1, &vao_lines_);
+    gl.DeleteProgram(circle_prog_);
+    gl.DeleteProgram(line_prog_);
 }
 
 void Renderer::draw(const FrameDraw& frame) {
-    glClearColor(background_[0], background_[1], background_[2], 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+    const GlApi& gl = ctx_->gl();
+    gl.ClearColor(background_[0], background_[1], background_[2], 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
     if (!frame.lines.empty()) {
         // Two vertices per line, each (x, y, rgba): 12 bytes.
         struct Vertex {
@@ -187,19 +191,19 @@ void Renderer::draw(const FrameDraw& frame) {
             v.push_back({l.x0, l.y0, {l.rgba[0], l.rgba[1], l.rgba[2], l.rgba[3]}});
             v.push_back({l.x1, l.y1, {l.rgba[0], l.rgba[1], l.rgba[2], l.rgba[3]}});
         }
-        glUseProgram(line_prog_);
-        glBindVertexArray(vao_lines_);
-        glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data(), GL_STREAM_DRAW);
-        glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(v.size()));
+        gl.UseProgram(line_prog_);
+        gl.BindVertexArray(vao_lines_);
+        gl.BindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data(), GL_STREAM_DRAW);
+        gl.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(v.size()));
     }
     if (!frame.circles.empty()) {
-        glUseProgram(circle_prog_);
-        glBindVertexArray(vao_circles_);
-        glBindBuffer(GL_ARRAY_BUFFER, circle_vbo_);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(frame.circles.size() * sizeof(DrawCircle)),
-                     frame.circles.data(), GL_STREAM_DRAW);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(frame.circles.size()));
+        gl.UseProgram(circle_prog_);
+        gl.BindVertexArray(vao_circles_);
+        gl.BindBuffer(GL_ARRAY_BUFFER, circle_vbo_);
+        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(frame.circles.size() * sizeof(DrawCircle)),
+                      frame.circles.data(), GL_STREAM_DRAW);
+        gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(frame.circles.size()));
     }
 }
 

@@ -107,7 +107,7 @@ CompareResult compare_scene(const Scene& s, const CompareOptions& o) {
     std::unique_ptr<FrameWriter> writer;
     const RenderDef rd = s.render.value_or(RenderDef{});
     if (!o.out_dir.empty()) {
-        renderer = std::make_unique<Renderer>(rd.width, rd.height, s.width, s.height, rd.background);
+        renderer = std::make_unique<Renderer>(rd.width, rd.height, s.width, s.height, rd.background, o.gl);
         writer = std::make_unique<FrameWriter>(o.out_dir, 3 * rd.width, rd.height, 2);
     }
     const bool speed = s.render && s.render->color == ColorMode::speed;

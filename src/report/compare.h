@@ -5,9 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <verletbox/render.h> // GlBackend
 #include <verletbox/scene.h>
 
-#include "relax.h"
+#include "relax.h" // OverlapStats
 
 namespace vbx {
 
@@ -15,6 +16,7 @@ struct CompareOptions {
     std::int64_t frames = 0; // 0: the scene's duration
     std::string out_dir;     // side-by-side frames (verletbox | Box2D | difference)
     unsigned threads = 1;    // verletbox's threads
+    GlBackend gl = GlBackend::osmesa; // for the side-by-side frames
 };
 
 /// One engine's side of the comparison.

@@ -70,7 +70,7 @@ class FrameOutput {
 public:
     FrameOutput(const Scene& s, const RunOptions& o) {
         const RenderDef r = s.render.value_or(RenderDef{});
-        renderer_ = std::make_unique<Renderer>(r.width, r.height, s.width, s.height, r.background);
+        renderer_ = std::make_unique<Renderer>(r.width, r.height, s.width, s.height, r.background, o.gl);
         if (!o.frames_dir.empty())
             writer_ = std::make_unique<FrameWriter>(o.frames_dir, r.width, r.height, o.encode_threads);
         if (!o.video.empty())
@@ -266,11 +266,11 @@ RunSummary run_pendulum(const Scene& s, const RunOptions& o) {
 
 } // namespace
 
-std::vector<std::uint8_t> render_at(const Scene& s, double t, unsigned threads, bool progress) {
+std::vector<std::uint8_t> render_at(const Scene& s, double t, unsigned threads, bool progress, GlBackend gl) {
     const std::int64_t steps = steps_for_time(s, t, "time", false);
     Progress shown(progress, std::max<std::int64_t>(steps, 1), s.substeps, false);
     const RenderDef rd = s.render.value_or(RenderDef{});
-    Renderer renderer(rd.width, rd.height, s.width, s.height, rd.background);
+    Renderer renderer(rd.width, rd.height, s.width, s.height, rd.background, gl);
     std::vector<std::uint8_t> rgba;
     if (s.pendulum) {
         const PendulumDef& p = *s.pendulum;
@@ -295,10 +295,11 @@ std::vector<std::uint8_t> render_at(const Scene& s, double t, unsigned threads, 
     return rgba;
 }
 
-void render_frame_at(const Scene& s, double t, const std::string& png_path, unsigned threads, bool progress) {
+void render_frame_at(const Scene& s, double t, const std::string& png_path, unsigned threads, bool progress,
+                     GlBackend gl) {
     const RenderDef rd = s.render.value_or(RenderDef{});
     AtomicFile out(png_path); // opened before the stepping, so an unwritable place fails at once
-    const std::vector<std::uint8_t> rgba = render_at(s, t, threads, progress);
+    const std::vector<std::uint8_t> rgba = render_at(s, t, threads, progress, gl);
     const std::vector<std::uint8_t> png = encode_png(rgba.data(), rd.width, rd.height);
     out.stream().write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
     out.commit();
