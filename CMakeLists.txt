@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(verletbox VERSION 0.1.0 LANGUAGES CXX)
+project(verletbox VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -8,8 +8,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(VERLETBOX_WERROR "Treat warnings as errors" OFF)
 option(VERLETBOX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(VERLETBOX_TESTS "Build the test suite" ON)
-option(VERLETBOX_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+# Tests, benchmarks and examples only when verletbox is the project being built, not when a
+# project adds it with add_subdirectory or FetchContent.
+option(VERLETBOX_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(VERLETBOX_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(VERLETBOX_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(VERLETBOX_FUZZ "Build the libFuzzer harnesses (clang; ASan + UBSan; toml++ from its headers)" OFF)
 
 find_package(tomlplusplus 3 REQUIRED)
@@ -53,9 +56,9 @@ if(VERLETBOX_FUZZ)
   add_library(verletbox_toml INTERFACE)
   target_include_directories(verletbox_toml INTERFACE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
   target_compile_definitions(verletbox_toml INTERFACE TOML_HEADER_ONLY=1)
+  set(VERLETBOX_TOML $<BUILD_INTERFACE:verletbox_toml>)
 else()
-  add_library(verletbox_toml INTERFACE)
-  target_link_libraries(verletbox_toml INTERFACE tomlplusplus::tomlplusplus)
+  set(VERLETBOX_TOML tomlplusplus::tomlplusplus)
 endif()
 if(VERLETBOX_SANITIZE)
   target_compile_options(verletbox_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
@@ -78,7 +81,7 @@ function(verletbox_layer name)
   add_library(verletbox::${name} ALIAS verletbox_${name})
   set_target_properties(verletbox_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
   target_include_directories(verletbox_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/${name}>)
-  target_link_libraries(verletbox_${name} PUBLIC verletbox_api ${L_PUBLIC} PRIVATE verletbox_flags ${L_PRIVATE})
+  target_link_libraries(verletbox_${name} PUBLIC verletbox_api ${L_PUBLIC} PRIVATE $<BUILD_INTERFACE:verletbox_flags> ${L_PRIVATE})
 endfunction()
 
 verletbox_layer(core
@@ -93,12 +96,12 @@ verletbox_layer(exact SOURCES src/exact/exact.cpp PUBLIC verletbox_core)
 verletbox_layer(scene
   SOURCES src/scene/advisories.cpp src/scene/scene_fields.cpp src/scene/scene_load.cpp src/scene/scene_text.cpp
   PUBLIC verletbox_core
-  PRIVATE verletbox_toml fmt::fmt)
+  PRIVATE ${VERLETBOX_TOML} fmt::fmt)
 verletbox_layer(io
   SOURCES src/io/atomic_file.cpp src/io/frame_output.cpp src/io/output_paths.cpp src/io/png_io.cpp
           src/io/png_stb_default.cpp src/io/process.cpp
   PUBLIC Threads::Threads
-  PRIVATE fmt::fmt ZLIB::ZLIB stb_headers)
+  PRIVATE fmt::fmt ZLIB::ZLIB $<BUILD_INTERFACE:stb_headers>)
 verletbox_layer(diff SOURCES src/diff/image_diff.cpp)
 verletbox_layer(render
   SOURCES src/render/frame_draw.cpp src/render/frame_renderer.cpp src/render/gl_context.cpp
@@ -155,7 +158,32 @@ if(VERLETBOX_FUZZ)
   endforeach()
 endif()
 
+if(VERLETBOX_EXAMPLES)
+  add_executable(world_in_code examples/world_in_code.cpp)
+  target_link_libraries(world_in_code PRIVATE verletbox::render verletbox::io verletbox_flags)
+endif()
+
 if(VERLETBOX_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The installed package: the public headers, the layers they need, the binary, and a CMake
+# package so that find_package(verletbox 0.2 REQUIRED) gives verletbox::core, ::scene, ::io,
+# ::diff and ::render (README "Using verletbox from C++").
+include(CMakePackageConfigHelpers)
+set(VERLETBOX_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/verletbox)
+install(TARGETS verletbox_api verletbox_core verletbox_scene verletbox_io verletbox_diff verletbox_render
+        EXPORT verletboxTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set_target_properties(verletbox_api PROPERTIES EXPORT_NAME api)
+install(DIRECTORY include/verletbox DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS verletbox RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT verletboxTargets NAMESPACE verletbox:: DESTINATION ${VERLETBOX_CMAKE_DIR})
+configure_package_config_file(cmake/verletboxConfig.cmake.in ${PROJECT_BINARY_DIR}/verletboxConfig.cmake
+                              INSTALL_DESTINATION ${VERLETBOX_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/verletboxConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/verletboxConfig.cmake ${PROJECT_BINARY_DIR}/verletboxConfigVersion.cmake
+        DESTINATION ${VERLETBOX_CMAKE_DIR})

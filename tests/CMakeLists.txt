@@ -58,3 +58,13 @@ add_dependencies(test_report verletbox)
 # Every verletbox command shown in the README runs as shown.
 add_test(NAME readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.sh ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:verletbox>)
+
+# The example that builds a world in code runs and writes its frame, with either back end.
+if(TARGET world_in_code)
+  add_test(NAME example_world_in_code
+           COMMAND world_in_code ${CMAKE_CURRENT_BINARY_DIR}/world_in_code.png)
+  if(VERLETBOX_HAVE_EGL)
+    add_test(NAME example_world_in_code_egl
+             COMMAND world_in_code ${CMAKE_CURRENT_BINARY_DIR}/world_in_code_egl.png --gl egl)
+  endif()
+endif()
