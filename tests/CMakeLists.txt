@@ -11,6 +11,7 @@ set(VERLETBOX_TESTS
   "test_world_api:scene,exact"
   "test_pendulum:run,exact"
   "test_world:run,exact"
+  "test_determinism:run,exact"
   "test_collisions:run,exact"
   "test_contact:run,box2d,exact"
   "test_render:render,io"

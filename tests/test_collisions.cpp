@@ -216,43 +216,6 @@ TEST(HardCases, StaggeredDampedRunGrows) {
     EXPECT_GT(r.energy_final, 1e6 * r.energy_initial);
 }
 
-// Collision scenes are bit-identical for any thread count (1, 2, 3, 8), and pinned. The pile
-// with restitution and friction everywhere runs the velocity pass's material path on row
-// blocks split across threads (5,000 circles: several blocks per thread).
-TEST(Determinism, CollisionScenesSameForAnyThreadCount) {
-    std::vector<std::pair<std::string, Scene>> scenes;
-    for (const char* name : {"galton.toml", "hard_same_point.toml", "hourglass.toml"}) {
-        Scene s = shipped(name);
-        s.duration = 2.0;
-        scenes.emplace_back(name, s);
-    }
-    Scene rough = shipped("pile_5k.toml");
-    rough.duration = 1.5;
-    for (ParticleDef& p : rough.particles) p.restitution = 0.5, p.friction = 0.3;
-    rough.collisions->wall_restitution = 0.5;
-    rough.collisions->wall_friction = 0.3;
-    rough.collisions->restitution_threshold = 0.5;
-    scenes.emplace_back("pile_5k with e = 0.5, mu = 0.3", rough);
-    for (const auto& [name, s] : scenes) {
-        RunOptions o;
-        o.threads = 1;
-        const std::string h1 = run_scene(s, o).state_hash;
-        for (unsigned t : {2u, 3u, 8u}) {
-            o.threads = t;
-            EXPECT_EQ(h1, run_scene(s, o).state_hash) << name << ", " << t << " threads";
-        }
-    }
-}
-
-TEST(Determinism, GaltonStateHashPinned) {
-    Scene s = shipped("galton.toml");
-    s.duration = 3.0;
-    RunOptions o;
-    o.threads = 2;
-    const RunSummary r = run_scene(s, o);
-    EXPECT_EQ(r.state_hash, "e3403c4d243efa03") << "galton.toml (3 s) state_hash is now " << r.state_hash;
-}
-
 // The summary carries the collision statistics.
 TEST(Collisions, SummaryHasOverlapStatistics) {
     const std::string j = summary_json(run_scene(shipped("head_on.toml"), {}));

@@ -1,5 +1,5 @@
-// The particle world end to end: the slides' exercise 3 through the scene file, a pinned state
-// hash for determinism, non-finite state stopping the run, and the stability advisories.
+// The particle world end to end: the slides' exercise 3 through the scene file, non-finite
+// state stopping the run, and the stability advisories (determinism: test_determinism.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,25 +29,6 @@ TEST(Exercise3, EulerStatesAtPointOneTwoThree) {
         EXPECT_NEAR(w.positions()[1] - (5.0 * t - 5.0 * t * t), 0.5 * t, 1e-15);
     }
     EXPECT_NEAR(w.time(), 0.3, 1e-15);
-}
-
-// The chain scene's final state, pinned. A change in any bit of any position or velocity changes
-// it; if a change is intended, paste the printed value.
-TEST(Determinism, ChainStateHashPinned) {
-    const Scene s = load_scene_file(test::scene_path("chain.toml"));
-    const RunSummary a = run_scene(s, {});
-    const RunSummary b = run_scene(s, {});
-    EXPECT_EQ(a.state_hash, b.state_hash);
-    EXPECT_EQ(a.state_hash, "63f358f45151cbcf") << "chain.toml state_hash is now " << a.state_hash;
-    EXPECT_EQ(a.steps, 2500);
-}
-
-// Every shipped scene is deterministic run to run (bit-identical state hash).
-TEST(Determinism, EveryShippedSceneRepeats) {
-    for (const char* name : {"projectile.toml", "spring.toml", "damped_spring.toml", "wind.toml", "pendulum_90.toml"}) {
-        const Scene s = load_scene_file(test::scene_path(name));
-        EXPECT_EQ(run_scene(s, {}).state_hash, run_scene(s, {}).state_hash) << name;
-    }
 }
 
 // A step far past the stability limit: the run stops with the step and the particle named.

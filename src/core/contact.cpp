@@ -97,7 +97,7 @@ inline void contact_wall(Body& c, Motion& v, double gap, double nx, double ny, d
 template <bool kMaterial, bool kFriction = kMaterial>
 void walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, ThreadPool& pool) {
     const std::size_t n = b.size();
-    const std::size_t tasks = std::min<std::size_t>(std::max<std::size_t>(1, n / 8192), pool.threads());
+    const std::size_t tasks = std::min<std::size_t>(std::max<std::size_t>(1, n / kChunkGrain), pool.threads());
     pool.run(tasks, [&](std::size_t t) {
         for (std::size_t k = t * n / tasks; k < (t + 1) * n / tasks; ++k) {
             Body& c = b.body[k];

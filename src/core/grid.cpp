@@ -1,5 +1,7 @@
 #include "grid.h"
 
+#include "constants.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,7 +9,8 @@ namespace vbx {
 
 void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool* pool) {
     const std::size_t n = xy.size() / 2;
-    const std::size_t tasks = pool ? std::min<std::size_t>(pool->threads(), std::max<std::size_t>(1, n / 8192)) : 1;
+    const std::size_t tasks =
+        pool ? std::min<std::size_t>(pool->threads(), std::max<std::size_t>(1, n / kChunkGrain)) : 1;
     auto run = [&](auto&& fn) {
         if (tasks > 1)
             pool->run(tasks, [&](std::size_t t) { fn(t, t * n / tasks, (t + 1) * n / tasks); });
@@ -37,7 +40,7 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     }
     if (!(hx >= lx && hy >= ly)) lx = ly = hx = hy = 0.0; // empty, or NaN: one cell
     const double w = std::min(hx - lx, 1e12), h = std::min(hy - ly, 1e12);
-    const double max_cells = std::max<double>(4096.0, 4.0 * static_cast<double>(n));
+    const double max_cells = std::max(kMinGridCells, kGridCellsPerCircle * static_cast<double>(n));
     cell_ = std::max({min_cell, std::sqrt((w + min_cell) * (h + min_cell) / max_cells), 1e-9});
     x0_ = lx;
     y0_ = ly;

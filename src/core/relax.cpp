@@ -1,5 +1,7 @@
 #include "relax.h"
 
+#include "constants.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -184,7 +186,7 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
         b.dy.resize(b.size());
         pool.run(blocks.size() / 2, [&](std::size_t t) { jacobi_rows(g, b, blocks[2 * t], blocks[2 * t + 1]); });
         const std::size_t n = b.size(),
-                          tasks = std::min<std::size_t>(pool.threads(), std::max<std::size_t>(1, n / 8192));
+                          tasks = std::min<std::size_t>(pool.threads(), std::max<std::size_t>(1, n / kChunkGrain));
         pool.run(tasks, [&](std::size_t t) {
             for (std::size_t k = t * n / tasks; k < (t + 1) * n / tasks; ++k) {
                 b.body[k].x += b.dx[k];
@@ -228,7 +230,7 @@ void relax_pass_all_pairs(RelaxMode mode, RelaxBodies& b) {
 
 void clamp_to_window(RelaxBodies& b, double width, double height, ThreadPool& pool) {
     const std::size_t n = b.size();
-    const std::size_t tasks = std::min<std::size_t>(std::max<std::size_t>(1, n / 8192), pool.threads());
+    const std::size_t tasks = std::min<std::size_t>(std::max<std::size_t>(1, n / kChunkGrain), pool.threads());
     pool.run(tasks, [&](std::size_t t) {
         for (std::size_t k = t * n / tasks; k < (t + 1) * n / tasks; ++k) {
             Body& c = b.body[k];

@@ -18,7 +18,8 @@
 namespace vbx {
 
 /// One circle as the passes see it: centre, radius, share weight w (1 or 1/m; 0 for static
-/// circles). 32 bytes: a neighbour's whole record is one load from one cache line.
+/// circles). 32 bytes, so two records fill a 64-byte line; the vector is not aligned to 64, so a
+/// record may straddle two lines (aligning it is left to the throughput work).
 struct Body {
     double x, y, r, w;
 };

@@ -15,7 +15,7 @@ namespace vbx {
 // so results do not depend on the count.
 template <class Fn>
 void Solver::parallel_chunks(std::size_t n, Fn&& fn) {
-    const std::size_t tasks = std::min<std::size_t>(pool_->threads(), std::max<std::size_t>(1, n / 8192));
+    const std::size_t tasks = std::min<std::size_t>(pool_->threads(), std::max<std::size_t>(1, n / kChunkGrain));
     pool_->run(tasks, [&](std::size_t t) { fn(t * n / tasks, (t + 1) * n / tasks); });
 }
 
@@ -253,7 +253,7 @@ OverlapStats Solver::overlap_stats() {
 void Solver::check_finite() {
     // A coordinate that is NaN, infinite, or far past any valid scene (scene coordinates are
     // limited to 1e9 m) stops the run. Checked per chunk in parallel, named only when found.
-    auto runaway = [](double q) { return !(std::abs(q) < 1e150); };
+    auto runaway = [](double q) { return !(std::abs(q) < kRunawayCoordinate); };
     std::vector<std::uint8_t>& bad = chunk_bad_;
     bad.assign(pool_->threads(), 0);
     const std::size_t dof = state_.x.size(), tasks = bad.size();

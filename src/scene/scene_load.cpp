@@ -1,5 +1,7 @@
 #include <verletbox/scene_load.h>
 
+#include "constants.h"
+
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -301,7 +303,6 @@ void read_collisions(Fields& top, Scene& s) {
                                                                                            : BroadPhase::grid;
     c.circles = f->boolean("circles", true);
     c.window = f->boolean("window", true);
-    constexpr std::size_t kAllPairsLimit = 50'000;
     if (c.broad_phase == BroadPhase::all_pairs && s.particles.size() > kAllPairsLimit)
         f->fail("broad_phase",
                 fmt::format("all-pairs is O(N^2), the test oracle: at most {} circles (the scene has {})",

@@ -1,0 +1,69 @@
+// Determinism (README "Determinism"): every scene below, run with 1, 2, 3 and 8 threads, ends in
+// the same state to the last bit, and that state is pinned. A change in any bit of any position
+// or velocity changes the hash; a commit that changes one on purpose says why and pastes the
+// printed value.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+
+#include <verletbox/scene_load.h>
+
+#include "simulation.h"
+#include "test_support.h"
+
+namespace vbx {
+namespace {
+
+struct Case {
+    std::string name;
+    std::string file;
+    double duration; // s; 0: the scene's own
+    std::function<void(Scene&)> change = nullptr;
+    std::string pinned;
+};
+
+// The pile with restitution and friction everywhere runs the velocity pass's material path on
+// row blocks split across threads (5,000 circles: several blocks a thread).
+void rough(Scene& s) {
+    for (ParticleDef& p : s.particles) p.restitution = 0.5, p.friction = 0.3;
+    s.collisions->wall_restitution = 0.5;
+    s.collisions->wall_friction = 0.3;
+    s.collisions->restitution_threshold = 0.5;
+}
+
+const Case kCases[] = {
+    {"chain", "chain.toml", 0.0, nullptr, "63f358f45151cbcf"},
+    {"galton_3s", "galton.toml", 3.0, nullptr, "e3403c4d243efa03"},
+    {"projectile", "projectile.toml", 0.0, nullptr, "3a67fa19bc07de13"},
+    {"spring", "spring.toml", 0.0, nullptr, "583ff3b7f5661757"},
+    {"damped_spring", "damped_spring.toml", 0.0, nullptr, "34dee78f70fd5d16"},
+    {"wind", "wind.toml", 0.0, nullptr, "f679c26ef3d5c7e7"},
+    {"pendulum_90", "pendulum_90.toml", 0.0, nullptr, "ddbf0d4c06a1059d"},
+    {"hard_same_point", "hard_same_point.toml", 2.0, nullptr, "794cc73e44dc067d"},
+    {"hourglass", "hourglass.toml", 2.0, nullptr, "eff307602fd9cdf3"},
+    {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "6acbd0fca9c4a01f"},
+};
+
+class Determinism : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Determinism, SameStateForAnyThreadCountAndPinned) {
+    const Case& c = GetParam();
+    Scene s = load_scene_file(test::scene_path(c.file));
+    if (c.duration > 0.0) s.duration = c.duration;
+    if (c.change) c.change(s);
+    RunOptions o;
+    o.threads = 1;
+    const std::string one = run_scene(s, o).state_hash;
+    for (unsigned t : {2u, 3u, 8u}) {
+        o.threads = t;
+        EXPECT_EQ(run_scene(s, o).state_hash, one) << c.name << ", " << t << " threads";
+    }
+    EXPECT_EQ(one, c.pinned) << c.name << " state_hash is now " << one;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Determinism, ::testing::ValuesIn(kCases),
+                         [](const auto& test_info) { return test_info.param.name; });
+
+} // namespace
+} // namespace vbx
