@@ -104,5 +104,36 @@ TEST(WorldApi, MovesKeepTheState) {
     EXPECT_EQ(c.state_hash(), hash);
 }
 
+// Each enum's one name table reads back what it prints, with no name twice; the integrator
+// table has one row per method, in enum order.
+template <class E>
+void expect_round_trip(const char* what) {
+    const std::vector<std::string_view> names = names_of<E>();
+    EXPECT_GE(names.size(), 2u) << what;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const std::optional<E> v = from_name<E>(names[i]);
+        ASSERT_TRUE(v) << what << ": " << names[i];
+        EXPECT_EQ(name_of(*v), names[i]) << what;
+        for (std::size_t j = 0; j < i; ++j) EXPECT_NE(names[i], names[j]) << what;
+    }
+    EXPECT_FALSE(from_name<E>("no-such-name")) << what;
+}
+
+TEST(WorldApi, NameTablesRoundTrip) {
+    expect_round_trip<RelaxMode>("RelaxMode");
+    expect_round_trip<MassSplit>("MassSplit");
+    expect_round_trip<BroadPhase>("BroadPhase");
+    expect_round_trip<ContactResponse>("ContactResponse");
+    expect_round_trip<WindField>("WindField");
+    expect_round_trip<VerletStart>("VerletStart");
+    expect_round_trip<ColorMode>("ColorMode");
+    const auto table = methods();
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        EXPECT_EQ(static_cast<std::size_t>(table[i].method), i) << table[i].name;
+        EXPECT_EQ(method_from_name(table[i].name), table[i].method);
+        EXPECT_EQ(&method_info(table[i].method), &table[i]);
+    }
+}
+
 } // namespace
 } // namespace vbx

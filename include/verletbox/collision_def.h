@@ -1,6 +1,8 @@
 #pragma once
 // What a scene's [collisions] block declares: plain data shared by the scene and the solver.
 
+#include <verletbox/names.h>
+
 namespace vbx {
 
 enum class RelaxMode {
@@ -24,6 +26,25 @@ enum class ContactResponse {
                // normal velocity from its approach before the solve (restitution, friction)
     positions, // the slides: the velocity is whatever the position corrections leave, so an
                // overlap present at the start of a step becomes outward speed
+};
+
+template <>
+struct EnumNames<RelaxMode> {
+    static constexpr EnumName<RelaxMode> rows[] = {{RelaxMode::jacobi, "jacobi"},
+                                                   {RelaxMode::gauss_seidel, "gauss-seidel"}};
+};
+template <>
+struct EnumNames<MassSplit> {
+    static constexpr EnumName<MassSplit> rows[] = {{MassSplit::equal, "equal"}, {MassSplit::mass, "mass"}};
+};
+template <>
+struct EnumNames<BroadPhase> {
+    static constexpr EnumName<BroadPhase> rows[] = {{BroadPhase::grid, "grid"}, {BroadPhase::all_pairs, "all-pairs"}};
+};
+template <>
+struct EnumNames<ContactResponse> {
+    static constexpr EnumName<ContactResponse> rows[] = {{ContactResponse::velocity, "velocity"},
+                                                         {ContactResponse::positions, "positions"}};
 };
 
 struct CollisionDef {

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include <verletbox/names.h>
 #include <verletbox/vec2.h>
 
 namespace vbx {
@@ -15,6 +16,12 @@ enum class WindField {
     uniform, // v_w = velocity
     gust,    // v_w(t) = velocity · (1 + amplitude · sin(2π frequency t))
     shear,   // v_w(x) = velocity · y / scale   (a boundary layer: still at y = 0)
+};
+
+template <>
+struct EnumNames<WindField> {
+    static constexpr EnumName<WindField> rows[] = {
+        {WindField::uniform, "uniform"}, {WindField::gust, "gust"}, {WindField::shear, "shear"}};
 };
 
 /// f_w = c v_w(t, x): the slides' wind, independent of the particle's own velocity.
@@ -61,6 +68,6 @@ struct ForceSet {
     bool needs_velocity() const;
 };
 
-std::string_view wind_field_name(WindField f);
+inline std::string_view wind_field_name(WindField f) { return name_of(f); }
 
 } // namespace vbx

@@ -5,6 +5,8 @@
 #include <span>
 #include <string_view>
 
+#include <verletbox/names.h>
+
 namespace vbx {
 
 enum class Method {
@@ -23,6 +25,12 @@ enum class Method {
 enum class VerletStart {
     slides,       // x_1 = x_0 + h v_0: first order (the projectile error is exactly g h t / 2)
     second_order, // x_1 = x_0 + h v_0 + (h²/2) A(0, x_0, v_0)
+};
+
+template <>
+struct EnumNames<VerletStart> {
+    static constexpr EnumName<VerletStart> rows[] = {{VerletStart::slides, "slides"},
+                                                     {VerletStart::second_order, "second-order"}};
 };
 
 struct IntegratorSettings {
@@ -50,8 +58,8 @@ struct MethodInfo {
 std::span<const MethodInfo> methods();
 const MethodInfo& method_info(Method m);
 std::optional<Method> method_from_name(std::string_view name);
-std::optional<VerletStart> verlet_start_from_name(std::string_view name);
-std::string_view verlet_start_name(VerletStart s);
+inline std::optional<VerletStart> verlet_start_from_name(std::string_view name) { return from_name<VerletStart>(name); }
+inline std::string_view verlet_start_name(VerletStart s) { return name_of(s); }
 
 // Shorthands for one column of the table.
 std::span<const Method> all_methods(); // the table's order

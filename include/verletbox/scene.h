@@ -14,6 +14,12 @@ namespace vbx {
 
 enum class ColorMode { particle, speed, group };
 
+template <>
+struct EnumNames<ColorMode> {
+    static constexpr EnumName<ColorMode> rows[] = {
+        {ColorMode::particle, "particle"}, {ColorMode::speed, "speed"}, {ColorMode::group, "group"}};
+};
+
 /// How frames will look.
 struct RenderDef {
     int width = 800, height = 800;       // pixels
@@ -51,6 +57,6 @@ struct Scene : WorldDef {
     double frame_interval() const { return h * substeps; }
 };
 
-std::string_view color_mode_name(ColorMode c);
+inline std::string_view color_mode_name(ColorMode c) { return name_of(c); }
 
 } // namespace vbx

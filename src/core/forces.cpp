@@ -26,15 +26,6 @@ bool ForceSet::needs_velocity() const {
     return false;
 }
 
-std::string_view wind_field_name(WindField f) {
-    switch (f) {
-    case WindField::uniform: return "uniform";
-    case WindField::gust: return "gust";
-    case WindField::shear: return "shear";
-    }
-    return "?";
-}
-
 Vec2 spring_force(Vec2 l, Vec2 l_dot, double ks, double rest, double kd) {
     const double len = length(l);
     if (len == 0.0) return {};

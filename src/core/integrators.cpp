@@ -48,14 +48,6 @@ std::optional<Method> method_from_name(std::string_view name) {
     return std::nullopt;
 }
 
-std::optional<VerletStart> verlet_start_from_name(std::string_view name) {
-    if (name == "slides") return VerletStart::slides;
-    if (name == "second-order") return VerletStart::second_order;
-    return std::nullopt;
-}
-
-std::string_view verlet_start_name(VerletStart s) { return s == VerletStart::slides ? "slides" : "second-order"; }
-
 IntegratorState::IntegratorState(std::size_t dof)
     : x(dof, 0.0), v(dof, 0.0), x_prev(dof, 0.0), v_prev(dof, 0.0), a(dof, 0.0), tmp_x(dof, 0.0), tmp_v(dof, 0.0),
       sum_x(dof, 0.0), sum_v(dof, 0.0) {}

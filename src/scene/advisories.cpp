@@ -78,9 +78,7 @@ std::vector<std::string> describe(const Scene& s) {
     out.push_back(fmt::format("velocity needed by forces: {}", f.needs_velocity() ? "yes" : "no"));
     if (const auto& c = s.collisions) {
         out.push_back(fmt::format("collisions: {} {} pass(es) per step, {} split, {} broad phase{}{}", c->passes,
-                                  c->mode == RelaxMode::jacobi ? "jacobi" : "gauss-seidel",
-                                  c->split == MassSplit::mass ? "mass" : "equal",
-                                  c->broad_phase == BroadPhase::grid ? "grid" : "all-pairs",
+                                  name_of(c->mode), name_of(c->split), name_of(c->broad_phase),
                                   c->circles ? "" : ", circles off", c->window ? ", window clamp" : ""));
         double e_lo = 1.0, e_hi = 0.0, mu_lo = 1e300, mu_hi = 0.0;
         for (const ParticleDef& p : s.particles) {

@@ -10,6 +10,7 @@
 
 #include <toml++/toml.h>
 
+#include <verletbox/names.h>
 #include <verletbox/vec2.h>
 
 namespace vbx {
@@ -39,6 +40,11 @@ public:
     /// A string that must be one of `choices`.
     std::string choice(std::string_view key, std::optional<std::string> fallback,
                        const std::vector<std::string_view>& choices);
+    /// An enum value by its name in the enum's table (verletbox/names.h).
+    template <class E>
+    E choice_of(std::string_view key, E fallback) {
+        return *from_name<E>(choice(key, std::string(name_of(fallback)), names_of<E>()));
+    }
     bool boolean(std::string_view key, bool fallback);
     std::optional<Fields> table(std::string_view key);
     std::vector<Fields> tables(std::string_view key); // an array of tables, [[key]]

@@ -134,8 +134,7 @@ void read_forces(Fields& top, Scene& s) {
     }
     for (Fields& w : forces->tables("wind")) {
         Wind wind;
-        const std::string field = w.choice("field", "uniform", {"uniform", "gust", "shear"});
-        wind.field = field == "gust" ? WindField::gust : field == "shear" ? WindField::shear : WindField::uniform;
+        wind.field = w.choice_of("field", WindField::uniform);
         wind.velocity = w.vec2("velocity", std::nullopt, kSpeed);
         wind.c = w.number("c", 1.0, kStiffness);
         if (wind.field == WindField::gust) {
@@ -215,7 +214,7 @@ void read_integrator(Fields& top, Scene& s) {
     std::vector<std::string_view> names;
     for (Method m : all_methods()) names.push_back(method_name(m));
     in.method = *method_from_name(f->choice("method", "verlet", names));
-    in.start = *verlet_start_from_name(f->choice("start", "second-order", {"slides", "second-order"}));
+    in.start = f->choice_of("start", VerletStart::second_order);
     const auto delta = f->optional_number("delta", Range{0.0, 1.0});
     const auto gamma = f->optional_number("gamma", kNonNegative);
     if ((delta || gamma) && in.method != Method::verlet_viscous)
@@ -279,8 +278,7 @@ void read_render(Fields& top, Scene& s) {
     r.width = static_cast<int>(f->integer("width", 800, 16, 16384));
     r.height = static_cast<int>(f->integer("height", 800, 16, 16384));
     r.background = parse_colour(*f, "background", r.background);
-    const std::string c = f->choice("color", "particle", {"particle", "speed", "group"});
-    r.color = c == "speed" ? ColorMode::speed : c == "group" ? ColorMode::group : ColorMode::particle;
+    r.color = f->choice_of("color", ColorMode::particle);
     f->finish();
     s.render = r;
 }
@@ -290,17 +288,13 @@ void read_collisions(Fields& top, Scene& s) {
     if (!f) return;
     CollisionDef c;
     c.passes = static_cast<int>(f->integer("passes", 1, 1, 1000));
-    c.mode = f->choice("mode", "gauss-seidel", {"jacobi", "gauss-seidel"}) == "jacobi" ? RelaxMode::jacobi
-                                                                                       : RelaxMode::gauss_seidel;
-    c.split = f->choice("split", "mass", {"equal", "mass"}) == "mass" ? MassSplit::mass : MassSplit::equal;
-    c.response = f->choice("response", "velocity", {"velocity", "positions"}) == "positions"
-                     ? ContactResponse::positions
-                     : ContactResponse::velocity;
+    c.mode = f->choice_of("mode", RelaxMode::gauss_seidel);
+    c.split = f->choice_of("split", MassSplit::mass);
+    c.response = f->choice_of("response", ContactResponse::velocity);
     c.restitution_threshold = f->number("restitution_threshold", c.restitution_threshold, Range{0.0, 1e6});
     c.wall_restitution = f->number("wall_restitution", 0.0, Range{0.0, 1.0});
     c.wall_friction = f->number("wall_friction", 0.0, Range{0.0, 100.0});
-    c.broad_phase = f->choice("broad_phase", "grid", {"grid", "all-pairs"}) == "all-pairs" ? BroadPhase::all_pairs
-                                                                                           : BroadPhase::grid;
+    c.broad_phase = f->choice_of("broad_phase", BroadPhase::grid);
     c.circles = f->boolean("circles", true);
     c.window = f->boolean("window", true);
     if (c.broad_phase == BroadPhase::all_pairs && s.particles.size() > kAllPairsLimit)
@@ -374,15 +368,6 @@ Scene read_scene(const toml::table& root, const std::string& name) {
 } // namespace
 
 std::int64_t Scene::steps() const { return std::llround(duration / h); }
-
-std::string_view color_mode_name(ColorMode c) {
-    switch (c) {
-    case ColorMode::particle: return "particle";
-    case ColorMode::speed: return "speed";
-    case ColorMode::group: return "group";
-    }
-    return "?";
-}
 
 Scene load_scene_string(std::string_view text, const std::string& name) {
     guard_toml_text(text, name);
