@@ -4,6 +4,8 @@
 // ForceSet member here, its term in forces.cpp, its keys in the scene reader.
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -69,5 +71,17 @@ struct ForceSet {
 };
 
 inline std::string_view wind_field_name(WindField f) { return name_of(f); }
+
+/// The force kinds as one table (forces.cpp): what ForceSet::empty(), needs_velocity(),
+/// `check`'s description and the Box2D adapter ask about forces, asked of every kind in turn.
+/// Adding a force: its struct and ForceSet member here, its row and its term in forces.cpp, its
+/// keys in the scene reader.
+struct ForceKind {
+    std::string_view name;
+    std::size_t (*count)(const ForceSet& f);    // how many of this kind are declared
+    bool (*reads_velocity)(const ForceSet& f);  // does a declared one read the velocity?
+    std::string (*describe)(const ForceSet& f); // for `check`, when declared
+};
+std::span<const ForceKind> force_kinds();
 
 } // namespace vbx

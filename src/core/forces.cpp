@@ -1,7 +1,11 @@
 #include "forces.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace vbx {
 
@@ -13,17 +17,53 @@ void add(std::span<double> f, std::size_t i, Vec2 d) {
 }
 } // namespace
 
+namespace {
+template <class Spring>
+bool any_damped(const std::vector<Spring>& springs) {
+    return std::any_of(springs.begin(), springs.end(), [](const Spring& s) { return s.kd != 0.0; });
+}
+std::size_t one_if(bool declared) { return declared ? 1 : 0; }
+bool never(const ForceSet&) { return false; }
+
+// clang-format off
+const ForceKind kForceKinds[] = {
+    {"gravity",
+     [](const ForceSet& f) { return one_if(f.gravity.has_value()); }, never,
+     [](const ForceSet& f) { return fmt::format("gravity ({:g}, {:g}) m/s^2", f.gravity->x, f.gravity->y); }},
+    {"wind",
+     [](const ForceSet& f) { return f.winds.size(); }, never,
+     [](const ForceSet& f) {
+         std::vector<std::string> w;
+         for (const Wind& x : f.winds) w.push_back(fmt::format("wind ({})", wind_field_name(x.field)));
+         return fmt::format("{}", fmt::join(w, ", "));
+     }},
+    {"drag",
+     [](const ForceSet& f) { return one_if(f.drag.has_value()); }, [](const ForceSet& f) { return f.drag.has_value(); },
+     [](const ForceSet& f) { return fmt::format("drag (k = {:g}, n = {:g})", f.drag->k, f.drag->n); }},
+    {"viscosity",
+     [](const ForceSet& f) { return one_if(f.viscosity.has_value()); },
+     [](const ForceSet& f) { return f.viscosity.has_value(); },
+     [](const ForceSet& f) { return fmt::format("viscosity (c = {:g})", *f.viscosity); }},
+    {"anchor spring",
+     [](const ForceSet& f) { return f.anchors.size(); }, [](const ForceSet& f) { return any_damped(f.anchors); },
+     [](const ForceSet& f) { return fmt::format("{} anchor spring(s)", f.anchors.size()); }},
+    {"spring",
+     [](const ForceSet& f) { return f.springs.size(); }, [](const ForceSet& f) { return any_damped(f.springs); },
+     [](const ForceSet& f) { return fmt::format("{} particle spring(s)", f.springs.size()); }},
+};
+// clang-format on
+} // namespace
+
+std::span<const ForceKind> force_kinds() { return kForceKinds; }
+
 bool ForceSet::empty() const {
-    return !gravity && winds.empty() && !drag && !viscosity && anchors.empty() && springs.empty();
+    return std::none_of(std::begin(kForceKinds), std::end(kForceKinds),
+                        [this](const ForceKind& k) { return k.count(*this) > 0; });
 }
 
 bool ForceSet::needs_velocity() const {
-    if (drag || viscosity) return true;
-    for (const auto& s : anchors)
-        if (s.kd != 0.0) return true;
-    for (const auto& s : springs)
-        if (s.kd != 0.0) return true;
-    return false;
+    return std::any_of(std::begin(kForceKinds), std::end(kForceKinds),
+                       [this](const ForceKind& k) { return k.reads_velocity(*this); });
 }
 
 Vec2 spring_force(Vec2 l, Vec2 l_dot, double ks, double rest, double kd) {

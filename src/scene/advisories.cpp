@@ -68,12 +68,8 @@ std::vector<std::string> describe(const Scene& s) {
         fmt::format("world: {:g} x {:g} m; particles: {} ({} static)", s.width, s.height, s.particles.size(), statics));
     const ForceSet& f = s.forces;
     std::vector<std::string> names;
-    if (f.gravity) names.push_back(fmt::format("gravity ({:g}, {:g}) m/s^2", f.gravity->x, f.gravity->y));
-    for (const Wind& w : f.winds) names.push_back(fmt::format("wind ({})", wind_field_name(w.field)));
-    if (f.drag) names.push_back(fmt::format("drag (k = {:g}, n = {:g})", f.drag->k, f.drag->n));
-    if (f.viscosity) names.push_back(fmt::format("viscosity (c = {:g})", *f.viscosity));
-    if (!f.anchors.empty()) names.push_back(fmt::format("{} anchor spring(s)", f.anchors.size()));
-    if (!f.springs.empty()) names.push_back(fmt::format("{} particle spring(s)", f.springs.size()));
+    for (const ForceKind& k : force_kinds())
+        if (k.count(f) > 0) names.push_back(k.describe(f));
     out.push_back("forces: " + (names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", "))));
     out.push_back(fmt::format("velocity needed by forces: {}", f.needs_velocity() ? "yes" : "no"));
     if (const auto& c = s.collisions) {
