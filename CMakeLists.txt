@@ -128,6 +128,8 @@ verletbox_layer(analysis
 verletbox_layer(report
   SOURCES src/report/bench.cpp src/report/collision_sweep.cpp src/report/compare.cpp src/report/report.cpp
           src/report/report_files.cpp src/report/report_stamp.cpp
+          src/report/section_collisions.cpp src/report/section_energy.cpp src/report/section_stability.cpp
+          src/report/section_verlet_start.cpp src/report/section_work_precision.cpp
   PUBLIC verletbox_run verletbox_analysis verletbox_box2d verletbox_io
   PRIVATE fmt::fmt)
 

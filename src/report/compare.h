@@ -13,9 +13,9 @@
 namespace vbx {
 
 struct CompareOptions {
-    std::int64_t frames = 0; // 0: the scene's duration
-    std::string out_dir;     // side-by-side frames (verletbox | Box2D | difference)
-    unsigned threads = 1;    // verletbox's threads
+    std::int64_t frames = 0;          // 0: the scene's duration
+    std::string out_dir;              // side-by-side frames (verletbox | Box2D | difference)
+    unsigned threads = 1;             // verletbox's threads
     GlBackend gl = GlBackend::osmesa; // for the side-by-side frames
 };
 
