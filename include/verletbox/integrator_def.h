@@ -1,6 +1,8 @@
 #pragma once
 // The time integrators a world can use, as data: their names, and the one table that says what
 // each method is (README "Integrators"). The code that steps them is private to the core.
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -40,8 +42,12 @@ struct IntegratorSettings {
     bool velocity_forces = false; // does A depend on v? (decided by the declared forces)
 };
 
+/// The state vectors a method carries from step to step (each 2N), as bits of MethodInfo::memory,
+/// in this order.
+enum MemorySlot : std::uint8_t { kX = 1, kV = 2, kXPrev = 4, kVPrev = 8, kA = 16 };
+
 /// One row of the integrator table: everything the rest of the code asks about a method.
-/// Adding a method: its enum value and row (integrators.cpp), its update (integrators.h step()).
+/// Adding a method: its enum value and its row below, its update in integrators.h step().
 struct MethodInfo {
     Method method;
     std::string_view name;  // as scene files and flags spell it
@@ -50,19 +56,39 @@ struct MethodInfo {
     bool velocity_forces;   // has a velocity to give forces that read it
     bool velocity_is_state; // v at t is state (else reconstructed from x - x_prev or v_{i-½})
     bool verlet_family;     // x_{i+1} from x_i and x_{i-1}: starts from x_0, v_0 (VerletStart)
-    int memory;             // state vectors of 2N kept between steps (x counted)
+    std::uint8_t memory;    // MemorySlot bits: what is kept between steps (velocity Verlet reuses a)
     double stable_h_omega;  // largest stable h·ω on x'' = -ω² x (0: none, as for Euler)
 };
 
-/// The table, in the order of README "Integrators".
-std::span<const MethodInfo> methods();
-const MethodInfo& method_info(Method m);
+/// The table, in the order of README "Integrators" and of the enum.
+// Stability limits on the undamped oscillator: Verlet, leapfrog and velocity Verlet share the
+// central-difference root |1 - h²ω²/2| ≤ 1, i.e. hω ≤ 2; staggered runs that recurrence on
+// half steps of h/2 with a step of h, also hω < 2; RK4's stability region meets the imaginary
+// axis at 2√2; Euler's amplification |1 + ihω| > 1 for every h > 0.
+// Memory: x and v (Euler, RK4); x and x_prev (Verlet family); x and v_{i-½} (leapfrog);
+// x, v, x_{i-½}, v_{i-½} (staggered); x, v and a (velocity Verlet reuses a_{i+1}).
+// clang-format off
+inline constexpr std::array<MethodInfo, 9> kMethods{{
+    {Method::euler,           "euler",           1, 1, true,  true,  false, kX | kV, 0.0},
+    {Method::verlet,          "verlet",          2, 1, false, false, true,  kX | kXPrev, 2.0},
+    {Method::verlet_backward, "verlet-backward", 1, 1, true,  false, true,  kX | kXPrev, 2.0},
+    {Method::verlet_pc,       "verlet-pc",       2, 2, true,  false, true,  kX | kXPrev, 2.0},
+    {Method::verlet_viscous,  "verlet-viscous",  1, 1, false, false, true,  kX | kXPrev, 2.0},
+    {Method::leapfrog,        "leapfrog",        2, 1, false, false, false, kX | kVPrev, 2.0},
+    {Method::staggered,       "staggered",       2, 2, true,  true,  false, kX | kV | kXPrev | kVPrev, 2.0},
+    {Method::rk4,             "rk4",             4, 4, true,  true,  false, kX | kV, 2.8284271247461903},
+    {Method::velocity_verlet, "velocity-verlet", 2, 1, true,  true,  false, kX | kV | kA, 2.0},
+}};
+// clang-format on
+
+inline std::span<const MethodInfo> methods() { return kMethods; }
+inline const MethodInfo& method_info(Method m) { return kMethods[static_cast<std::size_t>(m)]; }
 std::optional<Method> method_from_name(std::string_view name);
 inline std::optional<VerletStart> verlet_start_from_name(std::string_view name) { return from_name<VerletStart>(name); }
 inline std::string_view verlet_start_name(VerletStart s) { return name_of(s); }
 
 // Shorthands for one column of the table.
-std::span<const Method> all_methods(); // the table's order
+std::span<const Method> all_methods(); // the table's order (integrators.cpp)
 inline std::string_view method_name(Method m) { return method_info(m).name; }
 inline int method_order(Method m) { return method_info(m).order; }
 inline int evals_per_step(Method m) { return method_info(m).evals; }

@@ -66,19 +66,14 @@ std::pair<IntegratorSettings, LinearOscillator> oscillator_setup(Method method, 
 }
 
 /// The entries of IntegratorState that carry a method's memory from step to step.
+/// (The integrator table's memory column, MemorySlot bits in order.)
 std::vector<std::vector<double>*> memory(Method m, IntegratorState& st) {
-    switch (m) {
-    case Method::euler:
-    case Method::rk4: return {&st.x, &st.v};
-    case Method::verlet:
-    case Method::verlet_backward:
-    case Method::verlet_pc:
-    case Method::verlet_viscous: return {&st.x, &st.x_prev};
-    case Method::leapfrog: return {&st.x, &st.v_prev};
-    case Method::staggered: return {&st.x, &st.v, &st.x_prev, &st.v_prev};
-    case Method::velocity_verlet: return {&st.x, &st.v, &st.a}; // a is cached from the last step
-    }
-    return {};
+    const std::uint8_t bits = method_info(m).memory;
+    std::vector<std::vector<double>*> out;
+    for (auto [bit, slot] :
+         {std::pair{kX, &st.x}, {kV, &st.v}, {kXPrev, &st.x_prev}, {kVPrev, &st.v_prev}, {kA, &st.a}})
+        if (bits & bit) out.push_back(slot);
+    return out;
 }
 
 } // namespace
