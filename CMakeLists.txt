@@ -24,12 +24,24 @@ find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 # The GL back ends are loaded at run time (dlopen), so only their headers are needed to build.
-pkg_check_modules(OSMESA REQUIRED osmesa)
+option(VERLETBOX_OSMESA "Build the OSMesa back end (--gl osmesa) when OSMesa's header is found" ON)
 option(VERLETBOX_EGL "Build the EGL surfaceless back end (--gl egl) when libEGL's headers are found" ON)
-find_path(VERLETBOX_EGL_INCLUDE_DIR EGL/egl.h)
-if(VERLETBOX_EGL AND VERLETBOX_EGL_INCLUDE_DIR)
-  set(VERLETBOX_HAVE_EGL ON)
+if(VERLETBOX_OSMESA)
+  pkg_check_modules(OSMESA osmesa)
+  if(OSMESA_FOUND)
+    set(VERLETBOX_HAVE_OSMESA ON)
+  endif()
 endif()
+if(VERLETBOX_EGL)
+  find_path(VERLETBOX_EGL_INCLUDE_DIR EGL/egl.h)
+  if(VERLETBOX_EGL_INCLUDE_DIR)
+    set(VERLETBOX_HAVE_EGL ON)
+  endif()
+endif()
+if(NOT VERLETBOX_HAVE_OSMESA AND NOT VERLETBOX_HAVE_EGL)
+  message(FATAL_ERROR "no GL back end: install libosmesa6-dev or libegl-dev")
+endif()
+find_path(VERLETBOX_GL_INCLUDE_DIR GL/glext.h REQUIRED)
 # stb is used as headers only (each implementation compiled once in png_io.cpp or
 # png_stb_default.cpp), so only its include directory is taken.
 pkg_check_modules(STB REQUIRED stb)
@@ -105,10 +117,15 @@ verletbox_layer(io
 verletbox_layer(diff SOURCES src/diff/image_diff.cpp)
 verletbox_layer(render
   SOURCES src/render/frame_draw.cpp src/render/frame_renderer.cpp src/render/gl_context.cpp
-          src/render/gl_osmesa.cpp src/render/render_gl.cpp $<$<BOOL:${VERLETBOX_HAVE_EGL}>:src/render/gl_egl.cpp>
+          src/render/render_gl.cpp $<$<BOOL:${VERLETBOX_HAVE_OSMESA}>:src/render/gl_osmesa.cpp>
+          $<$<BOOL:${VERLETBOX_HAVE_EGL}>:src/render/gl_egl.cpp>
   PUBLIC verletbox_core verletbox_scene
   PRIVATE ${CMAKE_DL_LIBS})
-target_include_directories(verletbox_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_include_directories(verletbox_render SYSTEM PRIVATE ${VERLETBOX_GL_INCLUDE_DIR})
+if(VERLETBOX_HAVE_OSMESA)
+  target_include_directories(verletbox_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_compile_definitions(verletbox_render PRIVATE VERLETBOX_HAVE_OSMESA=1)
+endif()
 if(VERLETBOX_HAVE_EGL)
   target_include_directories(verletbox_render SYSTEM PRIVATE ${VERLETBOX_EGL_INCLUDE_DIR})
   target_compile_definitions(verletbox_render PRIVATE VERLETBOX_HAVE_EGL=1)

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: world_in_code OUT.png [--gl osmesa|egl]\n");
         return 2;
     }
-    const auto backend = argc == 4 ? vbx::gl_backend_from_name(argv[3]) : vbx::GlBackend::osmesa;
+    const auto backend = argc == 4 ? vbx::gl_backend_from_name(argv[3]) : vbx::default_gl_backend();
     if (!backend) {
         std::fprintf(stderr, "world_in_code: unknown back end '%s'\n", argv[3]);
         return 2;

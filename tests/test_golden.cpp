@@ -88,7 +88,8 @@ TEST_P(GoldenFrame, MatchesReference) {
 // The EGL back end draws the same bytes as OSMesa (README "How it is built"): both render into
 // the same RGBA8 framebuffer object with the same rasteriser, so no tolerance is needed.
 TEST_P(GoldenFrame, EglAndOsMesaGiveTheSameBytes) {
-    if (!gl_backend_built(GlBackend::egl)) GTEST_SKIP() << "built without the EGL back end";
+    if (!gl_backend_built(GlBackend::egl) || !gl_backend_built(GlBackend::osmesa))
+        GTEST_SKIP() << "built without both back ends";
     const Golden& g = GetParam();
     const Scene scene = golden_scene(g);
     const std::vector<std::uint8_t> osmesa = render_at(scene, g.time, 2, false, GlBackend::osmesa);

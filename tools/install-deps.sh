@@ -9,7 +9,8 @@ packages=(
   libfmt-dev                         # formatting (g++ 12 has no std::format)
   libgtest-dev                       # tests
   libbenchmark-dev                   # micro-benchmarks
-  libosmesa6-dev                     # off-screen OpenGL (Mesa llvmpipe)
+  libosmesa6-dev                     # off-screen OpenGL: OSMesa back end (Mesa llvmpipe)
+  libegl-dev libegl-mesa0            # off-screen OpenGL: EGL surfaceless back end (--gl egl)
   libstb-dev                         # PNG encode/decode
   zlib1g-dev                         # the PNG encoder's deflate
   libbox2d-dev                       # the Box2D 2.4.1 reference

@@ -20,14 +20,17 @@ enum class GlBackend {
 
 std::string_view gl_backend_name(GlBackend b);
 std::optional<GlBackend> gl_backend_from_name(std::string_view name);
-/// Whether this build has the back end (EGL: built when libEGL's headers are found).
+/// Whether this build has the back end (each is built when its headers are found, unless
+/// VERLETBOX_OSMESA or VERLETBOX_EGL is OFF).
 bool gl_backend_built(GlBackend b);
+/// OSMesa when built, else EGL.
+GlBackend default_gl_backend();
 
 class FrameRenderer {
 public:
     /// Frames of `scene` (copied) at its [render] size, or width × height when both are given.
     /// Throws std::runtime_error when the back end cannot give an OpenGL 3.3 core context.
-    explicit FrameRenderer(const Scene& scene, GlBackend backend = GlBackend::osmesa, int width = 0, int height = 0);
+    explicit FrameRenderer(const Scene& scene, GlBackend backend = default_gl_backend(), int width = 0, int height = 0);
     ~FrameRenderer();
     FrameRenderer(const FrameRenderer&) = delete;
     FrameRenderer& operator=(const FrameRenderer&) = delete;

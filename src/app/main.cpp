@@ -59,7 +59,7 @@ int check(const std::string& path) {
 
 struct RunArgs {
     std::string scene, state_csv, summary_json, out_dir, video;
-    vbx::GlBackend gl = vbx::GlBackend::osmesa;
+    vbx::GlBackend gl = vbx::default_gl_backend();
     std::optional<double> duration;
     unsigned threads = 0; // 0: all hardware threads
     bool quiet = false, overwrite = false;
@@ -93,7 +93,7 @@ CLI::Option* add_gl_option(CLI::App* cmd, vbx::GlBackend& gl) {
     std::map<std::string, vbx::GlBackend> names;
     for (vbx::GlBackend b : {vbx::GlBackend::osmesa, vbx::GlBackend::egl})
         if (vbx::gl_backend_built(b)) names.emplace(vbx::gl_backend_name(b), b);
-    return cmd->add_option("--gl", gl, "OpenGL back end for frames: osmesa (default) or egl")
+    return cmd->add_option("--gl", gl, "OpenGL back end for frames: osmesa (default when built) or egl")
         ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
         ->option_text("osmesa|egl");
 }
@@ -344,7 +344,7 @@ int main(int argc, char** argv) {
     frame_cmd->add_option("--time", frame_time, "Time to render, s (default 0)")->check(kFinite & CLI::Range(0.0, 1e9));
     frame_cmd->add_option("--out", frame_out, "PNG file to write")->required();
     int frame_width = 0, frame_height = 0;
-    vbx::GlBackend frame_gl = vbx::GlBackend::osmesa;
+    vbx::GlBackend frame_gl = vbx::default_gl_backend();
     add_gl_option(frame_cmd, frame_gl);
     frame_cmd->add_option("--width", frame_width, "Image width, pixels (default: the scene's)")
         ->check(CLI::Range(16, 16384));
@@ -374,7 +374,7 @@ int main(int argc, char** argv) {
     compare_cmd->add_option("--threads", compare_threads, "verletbox's threads (default: all)")
         ->check(CLI::Range(1u, 256u));
     bool compare_overwrite = false;
-    vbx::GlBackend compare_gl = vbx::GlBackend::osmesa;
+    vbx::GlBackend compare_gl = vbx::default_gl_backend();
     add_gl_option(compare_cmd, compare_gl);
     compare_cmd->add_flag("--overwrite", compare_overwrite,
                           "Remove the frames an earlier run left in the --out folder");

@@ -18,7 +18,11 @@ struct BackendRow {
 };
 
 constexpr std::array<BackendRow, 2> kBackends{{
+#ifdef VERLETBOX_HAVE_OSMESA
     {GlBackend::osmesa, "osmesa", &make_osmesa_context},
+#else
+    {GlBackend::osmesa, "osmesa", nullptr},
+#endif
 #ifdef VERLETBOX_HAVE_EGL
     {GlBackend::egl, "egl", &make_egl_context},
 #else
@@ -42,6 +46,8 @@ std::optional<GlBackend> gl_backend_from_name(std::string_view name) {
 }
 
 bool gl_backend_built(GlBackend b) { return row(b).make != nullptr; }
+
+GlBackend default_gl_backend() { return gl_backend_built(GlBackend::osmesa) ? GlBackend::osmesa : GlBackend::egl; }
 
 std::unique_ptr<GlContext> make_gl_context(GlBackend backend, int width, int height) {
     const BackendRow& r = row(backend);

@@ -31,7 +31,7 @@ class Renderer {
 public:
     /// An image of width × height pixels showing the world window [0, world_w] × [0, world_h].
     Renderer(int width, int height, double world_w, double world_h, std::uint32_t background_rgb,
-             GlBackend backend = GlBackend::osmesa);
+             GlBackend backend = default_gl_backend());
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;

@@ -16,7 +16,7 @@ struct CompareOptions {
     std::int64_t frames = 0;          // 0: the scene's duration
     std::string out_dir;              // side-by-side frames (verletbox | Box2D | difference)
     unsigned threads = 1;             // verletbox's threads
-    GlBackend gl = GlBackend::osmesa; // for the side-by-side frames
+    GlBackend gl = default_gl_backend(); // for the side-by-side frames
 };
 
 /// One engine's side of the comparison.

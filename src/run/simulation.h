@@ -26,7 +26,7 @@ struct RunOptions {
     std::string video;                       // pipe frames to ffmpeg into this file (empty: no video)
     unsigned encode_threads = 2;             // PNG workers
     const std::atomic<bool>* stop = nullptr; // once true: finish the frame in hand, then stop
-    GlBackend gl = GlBackend::osmesa;        // where frames get their OpenGL context
+    GlBackend gl = default_gl_backend();        // where frames get their OpenGL context
 };
 
 /// Where a rendered run's time went, s (encode is summed over the PNG workers).
@@ -69,10 +69,10 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options);
 /// render that frame: RGBA8, top row first, at the scene's [render] size. `progress` shows
 /// a progress line on stderr once stepping takes more than a second.
 std::vector<std::uint8_t> render_at(const Scene& scene, double t, unsigned threads = 1, bool progress = false,
-                                    GlBackend gl = GlBackend::osmesa);
+                                    GlBackend gl = default_gl_backend());
 /// render_at, encoded and written to `png_path` (atomically).
 void render_frame_at(const Scene& scene, double t, const std::string& png_path, unsigned threads = 1,
-                     bool progress = false, GlBackend gl = GlBackend::osmesa);
+                     bool progress = false, GlBackend gl = default_gl_backend());
 
 /// The summary as one JSON object (non-finite numbers as null).
 std::string summary_json(const RunSummary& summary);
