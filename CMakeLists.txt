@@ -13,6 +13,7 @@ option(VERLETBOX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(VERLETBOX_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(VERLETBOX_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(VERLETBOX_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(VERLETBOX_PYTHON "Build the Python module when pybind11 and NumPy are found (not under sanitizers)" ON)
 option(VERLETBOX_FUZZ "Build the libFuzzer harnesses (clang; ASan + UBSan; toml++ from its headers)" OFF)
 
 find_package(tomlplusplus 3 REQUIRED)
@@ -175,6 +176,38 @@ if(VERLETBOX_FUZZ)
     target_link_libraries(${name} PRIVATE verletbox_scene verletbox_io verletbox_flags)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
+endif()
+
+# The Python module: the package python/verletbox/ with the extension _core beside it, in
+# build/<preset>/python (PYTHONPATH=build/release/python makes it importable). Debian's Python
+# (python3-dev, python3-numpy, pybind11-dev) unless Python_EXECUTABLE says otherwise.
+if(VERLETBOX_PYTHON AND NOT VERLETBOX_SANITIZE AND NOT VERLETBOX_FUZZ)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(VERLETBOX_HAVE_PYTHON ON)
+    set(VERLETBOX_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
+    pybind11_add_module(verletbox_python MODULE NO_EXTRAS src/python/module.cpp) # no LTO: our flags stay ours
+    target_link_libraries(verletbox_python PRIVATE verletbox_report verletbox_render verletbox_diff verletbox_io
+                                                   verletbox_flags)
+    set_target_properties(verletbox_python PROPERTIES OUTPUT_NAME _core
+                          LIBRARY_OUTPUT_DIRECTORY ${VERLETBOX_PYTHON_DIR}/verletbox)
+    foreach(f __init__.py golden.py)
+      configure_file(python/verletbox/${f} ${VERLETBOX_PYTHON_DIR}/verletbox/${f} COPYONLY)
+    endforeach()
+    # Installed where the prefix's Python finds packages: with --prefix /usr, Debian's
+    # /usr/lib/python3/dist-packages.
+    set(VERLETBOX_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Where cmake --install puts the module")
+    install(TARGETS verletbox_python LIBRARY DESTINATION ${VERLETBOX_PYTHON_INSTALL_DIR}/verletbox)
+    install(FILES python/verletbox/__init__.py python/verletbox/golden.py
+            DESTINATION ${VERLETBOX_PYTHON_INSTALL_DIR}/verletbox)
+  else()
+    message(STATUS "verletbox: no Python module (needs python3-dev, python3-numpy and pybind11-dev)")
+  endif()
 endif()
 
 if(VERLETBOX_EXAMPLES)

@@ -69,3 +69,11 @@ if(TARGET world_in_code)
              COMMAND world_in_code ${CMAKE_CURRENT_BINARY_DIR}/world_in_code_egl.png --gl egl)
   endif()
 endif()
+
+# The Python module's tests (pytest), with the build's module and binary.
+if(VERLETBOX_HAVE_PYTHON)
+  add_test(NAME pytest
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(pytest PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "PYTHONPATH=${VERLETBOX_PYTHON_DIR};VERLETBOX_EXE=$<TARGET_FILE:verletbox>;VERLETBOX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

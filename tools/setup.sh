@@ -11,4 +11,5 @@ cmake --build --preset release -j"$(nproc)"
 mkdir -p out
 ./build/release/verletbox check scenes/chain.toml
 ./build/release/verletbox run scenes/chain.toml --state-csv out/chain.csv --summary-json out/chain.json
-echo "setup: built build/release/verletbox; default scene state in out/chain.csv, summary in out/chain.json"
+PYTHONPATH=build/release/python /usr/bin/python3 -c "import verletbox" # the Python module imports
+echo "setup: built build/release/verletbox and the Python module (build/release/python); default scene state in out/chain.csv, summary in out/chain.json"

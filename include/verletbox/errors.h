@@ -12,13 +12,16 @@ public:
     SceneError(const std::string& file, int line, int column, const std::string& key, const std::string& what)
         : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + key + ": " +
                              what),
-          key_(key), line_(line) {}
+          file_(file), key_(key), reason_(what), line_(line), column_(column) {}
+    const std::string& file() const { return file_; }
     const std::string& key() const { return key_; }
+    const std::string& reason() const { return reason_; } // the message without its location
     int line() const { return line_; }
+    int column() const { return column_; }
 
 private:
-    std::string key_;
-    int line_;
+    std::string file_, key_, reason_;
+    int line_, column_;
 };
 
 /// A request refused before any work: a flag out of range, an output that would overwrite an
