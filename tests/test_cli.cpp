@@ -140,7 +140,7 @@ std::vector<std::string> files(const fs::path& dir) {
 
 std::string bytes(const fs::path& p) { return read(p); }
 
-// --out writes frame_000000.png … one per frame (t = 0 included), each a complete PNG.
+// --out writes frame_000000.png … one per frame (t = 0 included), each a complete, opaque PNG.
 TEST_F(Cli, RenderFramesToDirectory) {
     const fs::path out = dir_ / "frames";
     const Result r = run("run " + vbx::test::scene_path("drop.toml") + " -q --duration 0.5 --out " + out.string());
@@ -154,6 +154,9 @@ TEST_F(Cli, RenderFramesToDirectory) {
         std::string error;
         ASSERT_TRUE(vbx::read_png((out / names[i]).string(), rgba, w, h, error)) << names[i] << ": " << error;
         EXPECT_EQ(w, 800);
+        std::size_t translucent = 0; // frames are opaque: every alpha byte 255
+        for (std::size_t k = 3; k < rgba.size(); k += 4) translucent += rgba[k] != 255;
+        EXPECT_EQ(translucent, 0u) << names[i];
     }
 }
 

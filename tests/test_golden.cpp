@@ -69,6 +69,12 @@ TEST_P(GoldenFrame, MatchesReference) {
         << ref_path << ": " << error << " (tools/update-goldens writes it)";
     ASSERT_EQ(reference.width, g.width);
     ASSERT_EQ(reference.height, g.height);
+    // Frames are opaque (README "Rendering"): every alpha byte 255, in the frame and its reference.
+    for (const Rgba8Image* im : {&actual, &reference}) {
+        std::size_t translucent = 0;
+        for (std::size_t i = 3; i < im->rgba.size(); i += 4) translucent += im->rgba[i] != 255;
+        EXPECT_EQ(translucent, 0u) << g.name << (im == &actual ? ": frame" : ": reference");
+    }
 
     Rgba8Image diff;
     const DiffResult r = diff_images(reference, actual, DiffOptions{}, &diff);

@@ -10,17 +10,17 @@
 namespace vbx {
 
 // Every GL entry point used anywhere in src/render, without its "gl" prefix.
-#define VBX_GL_FUNCTIONS(X)                                                                                            \
-    X(AttachShader)                                                                                                    \
-    X(BindBuffer) X(BindFramebuffer) X(BindRenderbuffer) X(BindVertexArray) X(BlendFunc) X(BufferData)                 \
-        X(CheckFramebufferStatus) X(Clear) X(ClearColor) X(CompileShader) X(CreateProgram) X(CreateShader)             \
-            X(DeleteBuffers) X(DeleteFramebuffers) X(DeleteProgram) X(DeleteRenderbuffers) X(DeleteShader)             \
-                X(DeleteVertexArrays) X(DrawArrays) X(DrawArraysInstanced) X(Enable) X(EnableVertexAttribArray)        \
-                    X(Finish) X(FramebufferRenderbuffer) X(GenBuffers) X(GenFramebuffers) X(GenRenderbuffers)          \
-                        X(GenVertexArrays) X(GetProgramiv) X(GetShaderInfoLog) X(GetShaderiv) X(GetString)             \
-                            X(GetUniformLocation) X(LinkProgram) X(PixelStorei) X(ReadPixels) X(RenderbufferStorage)   \
-                                X(ShaderSource) X(Uniform1f) X(Uniform2f) X(UseProgram) X(VertexAttribDivisor)         \
-                                    X(VertexAttribPointer) X(Viewport)
+// clang-format off
+#define VBX_GL_FUNCTIONS(X) \
+    X(AttachShader) X(BindBuffer) X(BindFramebuffer) X(BindRenderbuffer) X(BindVertexArray) X(BlendFuncSeparate)     \
+    X(BufferData) X(CheckFramebufferStatus) X(Clear) X(ClearColor) X(CompileShader) X(CreateProgram)                 \
+    X(CreateShader) X(DeleteBuffers) X(DeleteFramebuffers) X(DeleteProgram) X(DeleteRenderbuffers)                   \
+    X(DeleteShader) X(DeleteVertexArrays) X(DrawArrays) X(DrawArraysInstanced) X(Enable)                             \
+    X(EnableVertexAttribArray) X(Finish) X(FramebufferRenderbuffer) X(GenBuffers) X(GenFramebuffers)                 \
+    X(GenRenderbuffers) X(GenVertexArrays) X(GetProgramiv) X(GetShaderInfoLog) X(GetShaderiv) X(GetString)           \
+    X(GetUniformLocation) X(LinkProgram) X(PixelStorei) X(ReadPixels) X(RenderbufferStorage) X(ShaderSource)         \
+    X(Uniform1f) X(Uniform2f) X(UseProgram) X(VertexAttribDivisor) X(VertexAttribPointer) X(Viewport)
+// clang-format on
 
 struct GlApi {
 #define VBX_GL_MEMBER(name) decltype(&::gl##name) name = nullptr;

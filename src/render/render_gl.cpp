@@ -161,7 +161,9 @@ Renderer::Renderer(int width, int height, double world_w, double world_h, std::u
 
     gl.Viewport(0, 0, width, height);
     gl.Enable(GL_BLEND);
-    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Colour: "over" (an edge pixel is the circle's colour mixed with what is under it). Alpha:
+    // kept at the background's 1, so every frame is opaque and looks the same over any backdrop.
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
 }
 
 Renderer::~Renderer() {
