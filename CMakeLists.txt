@@ -107,7 +107,8 @@ verletbox_layer(core
 # analysis's reference. Apart from analysis so that core's tests need nothing else.
 verletbox_layer(exact SOURCES src/exact/exact.cpp PUBLIC verletbox_core)
 verletbox_layer(scene
-  SOURCES src/scene/advisories.cpp src/scene/scene_fields.cpp src/scene/scene_load.cpp src/scene/scene_text.cpp
+  SOURCES src/scene/advisories.cpp src/scene/golden_manifest.cpp src/scene/scene_fields.cpp src/scene/scene_load.cpp
+          src/scene/scene_text.cpp
   PUBLIC verletbox_core
   PRIVATE ${VERLETBOX_TOML} fmt::fmt)
 verletbox_layer(io
@@ -144,11 +145,12 @@ verletbox_layer(analysis
   PUBLIC verletbox_exact verletbox_scene
   PRIVATE fmt::fmt)
 verletbox_layer(report
-  SOURCES src/report/bench.cpp src/report/collision_sweep.cpp src/report/compare.cpp src/report/report.cpp
+  SOURCES src/report/bench.cpp src/report/collision_sweep.cpp src/report/compare.cpp src/report/golden_run.cpp
+          src/report/report.cpp
           src/report/report_files.cpp src/report/report_stamp.cpp
           src/report/section_collisions.cpp src/report/section_energy.cpp src/report/section_stability.cpp
           src/report/section_verlet_start.cpp src/report/section_work_precision.cpp
-  PUBLIC verletbox_run verletbox_analysis verletbox_box2d verletbox_io
+  PUBLIC verletbox_run verletbox_analysis verletbox_box2d verletbox_io verletbox_diff
   PRIVATE fmt::fmt)
 
 # The report stamps the flags it was built with and the commit of this source tree.

@@ -77,3 +77,8 @@ if(VERLETBOX_HAVE_PYTHON)
   set_tests_properties(pytest PROPERTIES TIMEOUT 600
                        ENVIRONMENT "PYTHONPATH=${VERLETBOX_PYTHON_DIR};VERLETBOX_EXE=$<TARGET_FILE:verletbox>;VERLETBOX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+
+# The project's golden frames through the command a user runs on theirs.
+add_test(NAME golden_check
+         COMMAND verletbox golden check ${PROJECT_SOURCE_DIR}/tests/golden/golden.toml
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/golden_out --junit ${CMAKE_CURRENT_BINARY_DIR}/golden.xml)

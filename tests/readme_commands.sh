@@ -6,6 +6,7 @@ set -euo pipefail
 readme="$1"; exe="$2"; repo="$(dirname "$readme")"
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
 ln -s "$repo/scenes" "$work/scenes"; ln -s "$repo/tests" "$work/tests"; mkdir -p "$work/out"
+mkdir -p "$work/examples"; cp -r "$repo/examples/golden_test" "$work/examples/golden_test" # golden check writes beside it on a failure
 count=0
 while IFS= read -r line; do
   cmd="${line%%#*}"                       # drop a trailing comment

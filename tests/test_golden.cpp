@@ -1,10 +1,11 @@
-// Golden images: each frame listed in tests/golden/goldens.txt is rendered and compared with
-// its reference by the image diff. References change only through tools/update-goldens.
+// Golden images: each frame of the manifest tests/golden/golden.toml is rendered and compared
+// with its reference by the image diff, through the library (`verletbox golden check` runs the
+// same manifest through the command, a CTest test). References change only through
+// `verletbox golden update` (tools/update-goldens).
 //
-// Tolerance: the diff's default YIQ threshold (0.1, a delta of ~19 on the 0–255 scale) and
-// anti-aliased pixels not counted, with no mismatched pixel allowed. llvmpipe output can
-// differ by 1–3 levels between CPU vendors, far below that threshold; a circle moved by a
-// pixel is far above it.
+// Tolerance (the manifest's, for every image): the diff's default YIQ threshold (0.1, a delta of ~19 on the 0–255
+// scale) and anti-aliased pixels not counted, with no mismatched pixel allowed. llvmpipe output can differ by 1–3
+// levels between CPU vendors, far below that threshold; a circle moved by a pixel is far above it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include <verletbox/golden.h>
 #include <verletbox/image_diff.h>
 #include <verletbox/render.h>
 #include <verletbox/scene_load.h>
@@ -24,32 +26,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Golden {
-    std::string name, scene;
-    double time;
-    int width, height;
-};
+using Golden = GoldenImage;
+} // namespace
+// For test names and messages (found by argument-dependent lookup in GoldenImage's namespace).
+inline void PrintTo(const GoldenImage& g, std::ostream* os) { *os << g.name; }
+namespace {
 
-std::ostream& operator<<(std::ostream& os, const Golden& g) { return os << g.name; }
-
-std::vector<Golden> goldens() {
-    std::vector<Golden> out;
-    std::ifstream in(std::string(VERLETBOX_SOURCE_DIR) + "/tests/golden/goldens.txt");
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream fields(line);
-        Golden g;
-        fields >> g.name >> g.scene >> g.time >> g.width >> g.height;
-        out.push_back(g);
-    }
-    return out;
+const GoldenManifest& manifest() {
+    static const GoldenManifest m =
+        load_golden_manifest(std::string(VERLETBOX_SOURCE_DIR) + "/tests/golden/golden.toml");
+    return m;
 }
+
+std::vector<Golden> goldens() { return manifest().images; }
 
 class GoldenFrame : public ::testing::TestWithParam<Golden> {};
 
 Scene golden_scene(const Golden& g) {
-    Scene scene = load_scene_file(std::string(VERLETBOX_SOURCE_DIR) + "/" + g.scene);
+    Scene scene = load_scene_file(g.scene);
     RenderDef render = scene.render.value_or(RenderDef{});
     render.width = g.width;
     render.height = g.height;
@@ -64,9 +58,9 @@ TEST_P(GoldenFrame, MatchesReference) {
 
     Rgba8Image reference;
     std::string error;
-    const std::string ref_path = std::string(VERLETBOX_SOURCE_DIR) + "/tests/golden/" + g.name + ".png";
+    const std::string ref_path = manifest().references + "/" + g.name + ".png";
     ASSERT_TRUE(read_png(ref_path, reference.rgba, reference.width, reference.height, error))
-        << ref_path << ": " << error << " (tools/update-goldens writes it)";
+        << ref_path << ": " << error << " (verletbox golden update tests/golden/golden.toml writes it)";
     ASSERT_EQ(reference.width, g.width);
     ASSERT_EQ(reference.height, g.height);
     // Frames are opaque (README "Rendering"): every alpha byte 255, in the frame and its reference.
@@ -77,8 +71,11 @@ TEST_P(GoldenFrame, MatchesReference) {
     }
 
     Rgba8Image diff;
-    const DiffResult r = diff_images(reference, actual, DiffOptions{}, &diff);
-    if (r.mismatched > 0) {
+    DiffOptions options;
+    options.threshold = g.threshold;
+    options.include_aa = g.include_aa;
+    const DiffResult r = diff_images(reference, actual, options, &diff);
+    if (r.mismatched > g.max_mismatched) {
         const fs::path out = fs::path(VERLETBOX_GOLDEN_OUT);
         fs::create_directories(out);
         const std::string actual_path = (out / (g.name + ".actual.png")).string();

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -17,6 +18,7 @@
 #include <fmt/format.h>
 
 #include <verletbox/errors.h>
+#include <verletbox/golden.h>
 #include <verletbox/image_diff.h>
 #include <verletbox/render.h>
 #include <verletbox/scene_load.h>
@@ -27,6 +29,7 @@
 #include "box2d_reference.h"
 #include "compare.h"
 #include "frame_output.h"
+#include "golden_run.h"
 #include "output_paths.h"
 #include "png_io.h"
 #include "report.h"
@@ -99,6 +102,49 @@ CLI::Option* add_gl_option(CLI::App* cmd, vbx::GlBackend& gl) {
 }
 
 unsigned thread_count(unsigned asked) { return asked == 0 ? vbx::ThreadPool::hardware_threads() : asked; }
+
+struct GoldenArgs {
+    std::string manifest, out, junit;
+    std::vector<std::string> names;
+    vbx::GlBackend gl = vbx::default_gl_backend();
+};
+
+// `golden check`: 0 every image within its allowance, 1 one or more differ or have no
+// reference, 2 an error (the manifest, a scene, a path, an unreadable reference).
+int golden(const GoldenArgs& args, bool update) {
+    try {
+        const vbx::GoldenManifest m = vbx::load_golden_manifest(args.manifest);
+        vbx::GoldenOptions o;
+        o.out = args.out;
+        o.threads = vbx::ThreadPool::hardware_threads();
+        o.gl = args.gl;
+        if (::isatty(STDERR_FILENO)) o.progress = &std::cerr;
+        if (update) {
+            for (const std::string& line : vbx::golden_update(m, args.names, o)) fmt::print("{}\n", line);
+            return 0;
+        }
+        vbx::OutputPaths paths;
+        paths.input(args.manifest, "manifest");
+        paths.file(args.junit, "--junit");
+        paths.prepare();
+        std::unique_ptr<vbx::AtomicFile> junit;
+        if (!args.junit.empty()) junit = std::make_unique<vbx::AtomicFile>(args.junit);
+        const std::vector<vbx::GoldenOutcome> outcomes = vbx::golden_check(m, o);
+        fmt::print("{}", vbx::golden_table(outcomes));
+        if (junit) {
+            junit->stream() << vbx::golden_junit(m, outcomes);
+            junit->commit();
+        }
+        for (const vbx::GoldenOutcome& r : outcomes)
+            if (!r.passed) return 1;
+        return 0;
+    } catch (const vbx::SceneError& e) {
+        fmt::print(stderr, "{}\n", e.what());
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "verletbox golden: {}\n", e.what());
+    }
+    return kExitScene;
+}
 
 struct DiffArgs {
     std::string a, b, mask, diff_out;
@@ -379,6 +425,29 @@ int main(int argc, char** argv) {
     compare_cmd->add_flag("--overwrite", compare_overwrite,
                           "Remove the frames an earlier run left in the --out folder");
 
+    GoldenArgs golden_args;
+    auto* golden_cmd = app.add_subcommand("golden", "Golden-image tests of a project's scenes (a TOML manifest)");
+    golden_cmd->require_subcommand(1);
+    auto* golden_check_cmd = golden_cmd->add_subcommand(
+        "check", "Render each image of MANIFEST and diff it against its reference; exit 0 pass, 1 fail, 2 error");
+    golden_check_cmd->add_option("manifest", golden_args.manifest, "Golden manifest (TOML)")
+        ->required()
+        ->option_text("FILE");
+    golden_check_cmd
+        ->add_option("--out", golden_args.out,
+                     "Folder for NAME.actual.png and NAME.diff.png on a failure (default: the manifest's)")
+        ->option_text("DIR");
+    golden_check_cmd->add_option("--junit", golden_args.junit, "Write the results as JUnit XML")->option_text("FILE");
+    add_gl_option(golden_check_cmd, golden_args.gl);
+    auto* golden_update_cmd = golden_cmd->add_subcommand(
+        "update", "Render the images (all, or the NAMEs given) and write each reference that is new or changed");
+    golden_update_cmd->add_option("manifest", golden_args.manifest, "Golden manifest (TOML)")
+        ->required()
+        ->option_text("FILE");
+    golden_update_cmd->add_option("names", golden_args.names, "Images to update (default: all)")
+        ->option_text("NAME ...");
+    add_gl_option(golden_update_cmd, golden_args.gl);
+
     vbx::ReportOptions report_options;
     auto* report_cmd = app.add_subcommand(
         "report", "Measure speed against error: work-precision, stability map, long energy runs, collisions");
@@ -401,6 +470,8 @@ int main(int argc, char** argv) {
         if (*run_cmd) return run(run_args);
         if (*bench_cmd) return bench(bench_args);
         if (*diff_cmd) return diff(diff_args);
+        if (*golden_check_cmd) return golden(golden_args, false);
+        if (*golden_update_cmd) return golden(golden_args, true);
         if (*report_cmd) {
             vbx::OutputPaths paths;
             paths.input(report_options.scenes_dir, "scenes folder");
