@@ -162,7 +162,15 @@ endif()
 set_source_files_properties(src/report/report_stamp.cpp PROPERTIES COMPILE_DEFINITIONS
   "VERLETBOX_CXX_FLAGS=\"${VERLETBOX_STAMP_FLAGS}\";VERLETBOX_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
+# `verletbox --version`: the project version, and the commit from a header rewritten at every build.
+add_custom_target(verletbox_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${PROJECT_BINARY_DIR}/generated/verletbox_commit.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/verletbox_commit.h)
 add_executable(verletbox src/app/main.cpp)
+add_dependencies(verletbox verletbox_commit)
+target_include_directories(verletbox PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_compile_definitions(verletbox PRIVATE VERLETBOX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(verletbox PRIVATE verletbox_report verletbox_diff CLI11::CLI11 fmt::fmt verletbox_flags)
 
 if(VERLETBOX_BENCHMARKS)
@@ -175,7 +183,7 @@ endif()
 if(VERLETBOX_FUZZ)
   foreach(name fuzz_scene fuzz_png)
     add_executable(${name} fuzz/${name}.cpp)
-    target_link_libraries(${name} PRIVATE verletbox_scene verletbox_io verletbox_flags)
+    target_link_libraries(${name} PRIVATE verletbox_scene verletbox_io verletbox_diff verletbox_flags)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

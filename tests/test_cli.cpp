@@ -296,4 +296,41 @@ TEST_F(Cli, ReportRefusesWithoutGnuplotOrScenes) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+// --version names the version of the build and the commit it was built from.
+TEST_F(Cli, VersionNamesVersionAndCommit) {
+    const Result r = run("--version");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("verletbox 0.2.0 (commit "), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("unknown)"), std::string::npos) << "built outside git? " << r.out;
+}
+
+// A mistyped command is named, with the closest one and the list, exit 2.
+TEST_F(Cli, UnknownCommandNamesTheClosest) {
+    for (const auto& [typed, meant] : {std::pair{"chek", "check"}, {"rnu", "run"}, {"golde", "golden"}}) {
+        const Result r = run(std::string(typed) + " scenes/drop.toml");
+        EXPECT_EQ(r.code, 2) << typed;
+        EXPECT_NE(r.out.find("unknown command '" + std::string(typed) + "'; did you mean '" + meant + "'"),
+                  std::string::npos)
+            << r.out;
+    }
+}
+
+// `bench ... > x.csv` is CSV: a header and rows of the same number of fields, the ratio and
+// notes on stderr.
+TEST_F(Cli, BenchStdoutIsOnlyCsv) {
+    const std::string csv = (dir_ / "b.csv").string(), err = (dir_ / "b.err").string();
+    const Result r = run_command(std::string(VERLETBOX_EXE) + " bench " + vbx::test::scene_path("galton.toml") +
+                                 " --frames 5 --threads 1 --box2d > " + csv + " 2> " + err);
+    ASSERT_EQ(r.code, 0);
+    std::istringstream lines(read(csv));
+    std::string line;
+    std::vector<std::size_t> fields;
+    while (std::getline(lines, line))
+        fields.push_back(static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1);
+    ASSERT_EQ(fields.size(), 3u) << read(csv); // header, verletbox, box2d
+    for (std::size_t f : fields) EXPECT_EQ(f, fields[0]);
+    EXPECT_EQ(read(csv).rfind("engine,scene,", 0), 0u);
+    EXPECT_NE(read(err).find("ratio:"), std::string::npos);
+}
+
 } // namespace

@@ -2,6 +2,7 @@
 // checks every path before any work (README "Safety"), calls the library, and maps outcomes
 // to exit codes: 0 success, 1 I/O or GL failure, 2 bad scene, usage or refused path, 3 the
 // run became non-finite, 130 interrupted (Ctrl-C or SIGTERM). `diff`: 0 same, 1 differ, 2 error.
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -35,6 +36,7 @@
 #include "report.h"
 #include "simulation.h"
 #include "thread_pool.h"
+#include "verletbox_commit.h"
 
 namespace {
 
@@ -102,6 +104,27 @@ CLI::Option* add_gl_option(CLI::App* cmd, vbx::GlBackend& gl) {
 }
 
 unsigned thread_count(unsigned asked) { return asked == 0 ? vbx::ThreadPool::hardware_threads() : asked; }
+
+// Levenshtein distance: the command a mistyped one was meant to be.
+std::string closest(const std::string& typed, const std::vector<std::string>& names) {
+    std::string best;
+    std::size_t best_d = std::string::npos;
+    for (const std::string& n : names) {
+        std::vector<std::size_t> row(n.size() + 1);
+        for (std::size_t j = 0; j <= n.size(); ++j) row[j] = j;
+        for (std::size_t i = 1; i <= typed.size(); ++i) {
+            std::size_t diag = row[0];
+            row[0] = i;
+            for (std::size_t j = 1; j <= n.size(); ++j) {
+                const std::size_t up = row[j];
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (typed[i - 1] == n[j - 1] ? 0 : 1)});
+                diag = up;
+            }
+        }
+        if (row[n.size()] < best_d) best_d = row[n.size()], best = n;
+    }
+    return best;
+}
 
 struct GoldenArgs {
     std::string manifest, out, junit;
@@ -267,7 +290,7 @@ int bench(const BenchArgs& args) {
             b2_ms = b.ms_per_frame;
         }
     if (args.box2d)
-        fmt::print("ratio: verletbox {:.1f}x faster than box2d ({:.3f} vs {:.3f} ms per frame, last pair)\n",
+        fmt::print(stderr, "ratio: verletbox {:.1f}x faster than box2d ({:.3f} vs {:.3f} ms per frame, last pair)\n",
                    b2_ms / vb_ms, vb_ms, b2_ms);
     return 0;
 }
@@ -345,6 +368,9 @@ int run(RunArgs args) {
 int main(int argc, char** argv) {
     CLI::App app{"verletbox: a headless 2D circle-collision sandbox"};
     app.require_subcommand(1);
+    app.set_version_flag("--version",
+                         std::string("verletbox ") + VERLETBOX_VERSION + " (commit " + VERLETBOX_COMMIT + ")",
+                         "Print the version and the commit it was built from");
 
     std::string check_path;
     auto* check_cmd = app.add_subcommand("check", "Validate a scene and print what it models");
@@ -456,9 +482,24 @@ int main(int argc, char** argv) {
                            "Folder holding the reference scenes and pile_5k.toml (default: scenes)");
     report_cmd->add_flag("--quick", report_options.quick, "Fewer steps, frames and repeats (under a minute)");
 
+    // An unknown command is named, with the closest one (CLI11 would only say that a
+    // subcommand is required).
+    if (argc > 1 && argv[1][0] != '-') {
+        std::vector<std::string> names;
+        for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+            names.push_back(sub->get_name());
+        if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+            fmt::print(stderr, "verletbox: unknown command '{}'; did you mean '{}'? (commands: {})\n", argv[1],
+                       closest(argv[1], names), fmt::join(names, ", "));
+            return kExitScene;
+        }
+    }
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         app.exit(e);
