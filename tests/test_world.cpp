@@ -120,5 +120,70 @@ TEST(Summary, JsonHasTheDocumentedKeys) {
         EXPECT_NE(j.find(key), std::string::npos) << key;
 }
 
+// check catches scenes that cannot work: more circle area than the densest packing allows
+// (3,000 circles of r = 0.1 m, 94 m², in a 16 m² box), and circles placed overlapping, with
+// the count and the deepest pair measured against a hand-placed truth.
+TEST(Advisories, DensityAndInitialOverlaps) {
+    auto warnings_with = [](const Scene& s, const std::string& word) {
+        std::vector<std::string> out;
+        for (const Advisory& a : advisories(s))
+            if (a.text.find(word) != std::string::npos) out.push_back((a.warning ? "W " : "- ") + a.text);
+        return out;
+    };
+    const Scene dense = load_scene_string(R"(
+[world]
+width = 4.0
+height = 4.0
+[time]
+h = 0.01
+duration = 1.0
+[[particles]]
+kind = "random"
+min = [0.1, 0.1]
+max = [3.9, 3.9]
+count = 3000
+radius = 0.1
+[collisions]
+)",
+                                          "dense.toml");
+    const auto packing = warnings_with(dense, "packing");
+    ASSERT_EQ(packing.size(), 1u);
+    EXPECT_EQ(packing[0].rfind("W ", 0), 0u) << packing[0];
+    EXPECT_NE(packing[0].find("589 %"), std::string::npos) << packing[0]; // 3000 π 0.01 / 16
+    EXPECT_FALSE(warnings_with(dense, "overlaps at t = 0").empty());
+
+    // Three circles: 0 and 1 overlap by 0.1 m (centres 0.9 apart, radii 0.5), 2 is clear.
+    const Scene three = load_scene_string(R"(
+[time]
+h = 0.01
+duration = 1.0
+[[particles]]
+pos = [2.0, 2.0]
+radius = 0.5
+[[particles]]
+pos = [2.9, 2.0]
+radius = 0.5
+[[particles]]
+pos = [6.0, 6.0]
+radius = 0.5
+[collisions]
+)",
+                                          "three.toml");
+    const InitialOverlaps o = initial_overlaps(three);
+    EXPECT_EQ(o.pairs, 1u);
+    EXPECT_NEAR(o.worst, 0.1, 1e-12);
+    EXPECT_NEAR(o.worst_fraction, 0.2, 1e-12);
+    EXPECT_EQ(o.a, 0u);
+    EXPECT_EQ(o.b, 1u);
+    EXPECT_EQ(warnings_with(three, "packing")[0].rfind("- ", 0), 0u); // 0.79 m² of 100 m²: fine
+
+    // Exactly touching (the hexagonal rest pile) and a loose lattice: no overlap reported.
+    for (const char* name : {"rest_hex.toml", "pile_5k.toml"}) {
+        const Scene s = load_scene_file(test::scene_path(name));
+        EXPECT_EQ(initial_overlaps(s).pairs, 0u) << name;
+        EXPECT_TRUE(warnings_with(s, "overlaps at t = 0").empty()) << name;
+    }
+}
+
 } // namespace
 } // namespace vbx

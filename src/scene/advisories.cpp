@@ -99,6 +99,40 @@ std::vector<std::string> describe(const Scene& s) {
     return out;
 }
 
+InitialOverlaps initial_overlaps(const Scene& s) {
+    // Sweep and prune along x: circles sorted by their left edge, each tested against those
+    // whose left edge is before its right edge. Pairs of two static circles are left out.
+    const std::size_t n = s.particles.size();
+    std::vector<std::uint32_t> order(n);
+    for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+    auto left = [&](std::uint32_t i) { return s.particles[i].position.x - s.particles[i].radius; };
+    std::sort(order.begin(), order.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return left(a) < left(b) || (left(a) == left(b) && a < b); });
+    InitialOverlaps o;
+    for (std::size_t k = 0; k < n; ++k) {
+        const ParticleDef& p = s.particles[order[k]];
+        const double right = p.position.x + p.radius;
+        for (std::size_t l = k + 1; l < n && left(order[l]) < right; ++l) {
+            const ParticleDef& q = s.particles[order[l]];
+            if (p.fixed && q.fixed) continue;
+            const double dx = q.position.x - p.position.x, dy = q.position.y - p.position.y, r = p.radius + q.radius;
+            if (dx * dx + dy * dy >= r * r) continue;
+            const double depth = r - std::sqrt(dx * dx + dy * dy);
+            // Circles placed exactly touching (a packed lattice) overlap by rounding, ~1e-16 r:
+            // below 1e-9 of the radii they count as touching.
+            if (depth <= 1e-9 * r) continue;
+            ++o.pairs;
+            if (depth > o.worst) {
+                o.worst = depth;
+                o.worst_fraction = depth / std::min(p.radius, q.radius);
+                o.a = std::min(order[k], order[l]);
+                o.b = std::max(order[k], order[l]);
+            }
+        }
+    }
+    return o;
+}
+
 std::vector<Advisory> advisories(const Scene& s) {
     std::vector<Advisory> out;
     // The equal split moves both circles of a pair by half the overlap whatever their masses:
@@ -164,6 +198,36 @@ std::vector<Advisory> advisories(const Scene& s) {
                 break;
             }
         }
+    if (s.collisions && s.collisions->circles && !s.particles.empty()) {
+        // Σπr² against the window: above the densest packing of equal circles (hexagonal,
+        // π/(2√3) = 0.9069) the circles cannot all fit without overlapping.
+        double area = 0.0;
+        for (const ParticleDef& p : s.particles) area += std::numbers::pi * p.radius * p.radius;
+        const double fill = area / (s.width * s.height);
+        if (fill > kHexagonalPacking)
+            out.push_back({fmt::format("packing: the circles cover {:.0f} % of the window, more than the densest "
+                                       "packing of equal circles ({:.1f} %): they cannot fit without overlapping{}",
+                                       100.0 * fill, 100.0 * kHexagonalPacking,
+                                       fill > 1.0 ? " (more circle than window: relaxation cannot separate them)" : ""),
+                           true});
+        else
+            out.push_back({fmt::format("packing: the circles cover {:.1f} % of the window (densest packing of equal "
+                                       "circles: {:.1f} %)",
+                                       100.0 * fill, 100.0 * kHexagonalPacking),
+                           false});
+        const InitialOverlaps o = initial_overlaps(s);
+        if (o.pairs > 0) {
+            const bool velocity = s.collisions->response == ContactResponse::velocity;
+            out.push_back(
+                {fmt::format(
+                     "overlaps at t = 0: {} pair(s), the worst particles {} and {} by {:.3g} m ({:.0f} % of the "
+                     "smaller radius); {}",
+                     o.pairs, o.a, o.b, o.worst, 100.0 * o.worst_fraction,
+                     velocity ? "they are pushed apart before the first step as positions only, at no speed"
+                              : "response = \"positions\" turns each push into outward speed (energy)"),
+                 true});
+        }
+    }
     // Linear drag c/m acts like y' = -(c/m) y: explicit steps need h c/m < 2.
     if (s.forces.viscosity) {
         double worst = 0.0;

@@ -8,6 +8,17 @@
 
 namespace vbx {
 
+/// Densest packing of equal circles in the plane (hexagonal): π/(2√3).
+inline constexpr double kHexagonalPacking = 0.9068996821171089;
+
+/// Circle pairs overlapping at t = 0 (pairs of two static circles left out) and the deepest.
+struct InitialOverlaps {
+    std::size_t pairs = 0;
+    double worst = 0.0, worst_fraction = 0.0; // m, and of the smaller radius
+    std::uint32_t a = 0, b = 0;               // the deepest pair's ids
+};
+InitialOverlaps initial_overlaps(const Scene& s);
+
 struct Advisory {
     std::string text;
     bool warning = false; // true: the step is likely unstable or too long for the scene
