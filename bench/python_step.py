@@ -2,7 +2,7 @@
 """Stepping from Python against the C++ `bench`, side by side: pile_20k, 600 steps (75 frames of
 8 substeps) from the scene's start on one thread, interleaved, median of 5 rounds each.
 
-    PYTHONPATH=build/release/python python3 python/bench_step.py build/release/verletbox scenes/pile_20k.toml
+    PYTHONPATH=build/release/python python3 bench/python_step.py build/release/verletbox scenes/pile_20k.toml
 """
 import csv
 import io
