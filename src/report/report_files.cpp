@@ -25,12 +25,31 @@ void ReportFolder::write(const std::string& name, const std::string& content) co
     f.commit();
 }
 
+// The report's series colours (a ten-colour qualitative palette with no grey, which the plots'
+// grids and reference lines use), each with a dash pattern.
+constexpr const char* kPalette = "set linetype 1 lc rgb '#1f77b4' dt 1 lw 2\n"
+                                 "set linetype 2 lc rgb '#ff7f0e' dt 2 lw 2\n"
+                                 "set linetype 3 lc rgb '#2ca02c' dt 3 lw 2\n"
+                                 "set linetype 4 lc rgb '#d62728' dt 4 lw 2\n"
+                                 "set linetype 5 lc rgb '#9467bd' dt 5 lw 2\n"
+                                 "set linetype 6 lc rgb '#8c564b' dt 1 lw 2\n"
+                                 "set linetype 7 lc rgb '#e377c2' dt 2 lw 2\n"
+                                 "set linetype 8 lc rgb '#bcbd22' dt 3 lw 2\n"
+                                 "set linetype 9 lc rgb '#17becf' dt 4 lw 2\n"
+                                 "set linetype 10 lc rgb '#000080' dt 5 lw 2\n"
+                                 "set linetype cycle 10\n";
+
 std::string ReportFolder::plot(const std::string& name, const std::string& script) const {
     const std::string png = "plots/" + name + ".png", temp = png + ".part";
     auto script_for = [&](const std::string& output) {
+        // Ten series colours, each with its own dash pattern where colours repeat, so that
+        // series on top of each other stay apart. After the plot, the plot area in pixels (x
+        // from the left, y from the bottom) goes to NAME.area.txt: the tests look inside it.
         return fmt::format("set terminal pngcairo noenhanced size 1000,600 font \",11\"\nset output {}\n"
-                           "set datafile separator \",\"\n{}\nunset output\n",
-                           gp_string(output), script);
+                           "set datafile separator \",\"\n{}{}\n"
+                           "set print {}\nprint sprintf(\"%.1f %.1f %.1f %.1f\", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, "
+                           "GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)\nunset print\nunset output\n",
+                           gp_string(output), kPalette, script, gp_string("plots/" + name + ".area.txt"));
     };
     write("plots/" + name + ".gp", "# Run from the report folder: gnuplot plots/" + name + ".gp\n" + script_for(png));
     // gnuplot writes straight to its output, so it draws a copy of the script aimed at a

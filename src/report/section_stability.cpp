@@ -15,7 +15,7 @@ std::string body(const ReportFolder& out, const std::vector<ProblemResults>& all
     std::string curve = "problem,zeta,integrator,h_omega,rho_measured,rho_theory\n";
     std::string md = "| problem | ζ | integrator | largest stable hω, measured | theory | difference | stable again "
                      "from hω (up to 6) | plain runs |\n|---|---|---|---|---|---|---|---|\n";
-    std::string plots;
+    std::vector<std::pair<std::string, std::string>> plots; // (name, script), drawn once the CSVs exist
     for (const ProblemResults& pr : all) {
         const ReferenceProblem& p = pr.problem;
         if (p.truth != ReferenceProblem::Truth::oscillator) continue;
@@ -56,20 +56,23 @@ std::string body(const ReportFolder& out, const std::vector<ProblemResults>& all
                                           gp_string(name)));
         }
         clauses.push_back("1 with lines dt 2 lc rgb 'black' title 'ρ = 1'");
-        plots += fmt::format(
-            "![spectral radius, {}]({})\n", p.name,
-            out.plot("stability_" + p.name,
-                     fmt::format("set yrange [0.4:1.6]\nset xrange [0:4]\nset key outside right top\nset grid\n"
-                                 "set title {}\nset xlabel \"h ω\"\nset ylabel \"spectral radius ρ of one step\"\n",
-                                 gp_string(fmt::format("{} (ζ = {}): stable where ρ ≤ 1", p.name, p.zeta))) +
-                         join_plot(clauses)));
+        plots.emplace_back(
+            p.name, fmt::format("set yrange [0.4:1.6]\nset xrange [0:4]\nset key outside right top\nset grid\n"
+                                "set title {}\nset xlabel \"h ω\"\nset ylabel \"spectral radius ρ of one step\"\n",
+                                gp_string(fmt::format("{} (ζ = {}): stable where ρ ≤ 1", p.name, p.zeta))) +
+                        join_plot(clauses));
     }
     out.write("stability.csv", csv);
     out.write("stability_curve.csv", curve);
+    // gnuplot reads stability_curve.csv: drawn only now that it is written (drawn before, a
+    // fresh folder had blank plots and a re-run showed the previous run's data).
+    std::string images;
+    for (const auto& [name, script] : plots)
+        images += fmt::format("![spectral radius, {}]({})\n", name, out.plot("stability_" + name, script));
     return md +
            "\nCSV: [`stability.csv`](stability.csv), [`stability_curve.csv`](stability_curve.csv) (ρ against hω, "
            "measured and theory).\n\n" +
-           plots + "\n";
+           images + "\n";
 }
 
 } // namespace
