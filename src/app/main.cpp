@@ -368,24 +368,36 @@ int run(RunArgs args) {
 int main(int argc, char** argv) {
     CLI::App app{"verletbox: a headless 2D circle-collision sandbox"};
     app.require_subcommand(1);
+    app.footer("Examples:\n  verletbox check scenes/galton.toml\n  verletbox run scenes/galton.toml --out frames\n"
+               "  verletbox golden check golden.toml\n"
+               "verletbox COMMAND --help lists a command's flags, with examples.");
     app.set_version_flag("--version",
                          std::string("verletbox ") + VERLETBOX_VERSION + " (commit " + VERLETBOX_COMMIT + ")",
                          "Print the version and the commit it was built from");
 
     std::string check_path;
     auto* check_cmd = app.add_subcommand("check", "Validate a scene and print what it models");
-    check_cmd->add_option("scene", check_path, "Scene file (TOML)")->required();
+    check_cmd->footer("Examples:\n  verletbox check scenes/galton.toml");
+    check_cmd->add_option("scene", check_path, "Scene file (TOML)")->required()->option_text("FILE");
 
     RunArgs run_args;
     auto* run_cmd = app.add_subcommand("run", "Run a scene");
-    run_cmd->add_option("scene", run_args.scene, "Scene file (TOML)")->required();
-    run_cmd->add_option("--state-csv", run_args.state_csv, "Write t,id,x,y,vx,vy per particle per frame");
-    run_cmd->add_option("--summary-json", run_args.summary_json, "Write the run summary as JSON ('-': stdout)");
-    run_cmd->add_option("--duration", run_args.duration, "Override the scene's duration, s")->check(kFinite);
-    run_cmd->add_option("--out", run_args.out_dir, "Render frames to DIR/frame_000000.png, …");
-    run_cmd->add_option("--video", run_args.video, "Render frames into a video file through ffmpeg");
+    run_cmd->footer("Examples:\n  verletbox run scenes/drop.toml --out frames --summary-json run.json\n  verletbox "
+                    "run scenes/galton.toml --video galton.mp4 --threads 2");
+    run_cmd->add_option("scene", run_args.scene, "Scene file (TOML)")->required()->option_text("FILE");
+    run_cmd->add_option("--state-csv", run_args.state_csv, "Write t,id,x,y,vx,vy per particle per frame")
+        ->option_text("FILE");
+    run_cmd->add_option("--summary-json", run_args.summary_json, "Write the run summary as JSON ('-': stdout)")
+        ->option_text("FILE|-");
+    run_cmd->add_option("--duration", run_args.duration, "Override the scene's duration, s")
+        ->check(kFinite)
+        ->option_text("T");
+    run_cmd->add_option("--out", run_args.out_dir, "Render frames to DIR/frame_000000.png, …")->option_text("DIR");
+    run_cmd->add_option("--video", run_args.video, "Render frames into a video file through ffmpeg")
+        ->option_text("FILE");
     run_cmd->add_option("--threads", run_args.threads, "Threads for the collision stages (default: all)")
-        ->check(CLI::Range(1u, 256u));
+        ->check(CLI::Range(1u, 256u))
+        ->option_text("N");
     add_gl_option(run_cmd, run_args.gl);
     run_cmd->add_flag("--quiet,-q", run_args.quiet, "No progress line and no closing summary line");
     run_cmd->add_flag("--overwrite", run_args.overwrite, "Remove the frames an earlier run left in the --out folder");
@@ -393,58 +405,82 @@ int main(int argc, char** argv) {
     DiffArgs diff_args;
     auto* diff_cmd =
         app.add_subcommand("diff", "Compare two PNGs (pixelmatch 7 semantics); exit 0 same, 1 differ, 2 error");
-    diff_cmd->add_option("a", diff_args.a, "First PNG (the reference)")->required();
-    diff_cmd->add_option("b", diff_args.b, "Second PNG")->required();
+    diff_cmd->footer("Examples:\n  verletbox diff expected.png actual.png --diff-out diff.png\n  verletbox diff "
+                     "a.png b.png --threshold 0.05 --max-diff-pixels 10 --json");
+    diff_cmd->add_option("a", diff_args.a, "First PNG (the reference)")->required()->option_text("FILE");
+    diff_cmd->add_option("b", diff_args.b, "Second PNG")->required()->option_text("FILE");
     diff_cmd->add_option("--threshold", diff_args.threshold, "YIQ threshold, 0 to 1 (default 0.1)")
-        ->check(kFinite & CLI::Range(0.0, 1.0));
+        ->check(kFinite & CLI::Range(0.0, 1.0))
+        ->option_text("X");
     diff_cmd->add_flag("--include-aa", diff_args.include_aa, "Count anti-aliased pixels as differences");
-    diff_cmd->add_option("--mask", diff_args.mask, "PNG of the same size: non-black pixels are ignored");
-    diff_cmd->add_option("--diff-out", diff_args.diff_out, "Write the diff image: red differs, yellow anti-aliasing");
+    diff_cmd->add_option("--mask", diff_args.mask, "PNG of the same size: non-black pixels are ignored")
+        ->option_text("FILE");
+    diff_cmd->add_option("--diff-out", diff_args.diff_out, "Write the diff image: red differs, yellow anti-aliasing")
+        ->option_text("FILE");
     diff_cmd->add_flag("--json", diff_args.json, "Print one JSON object");
     diff_cmd->add_option("--max-diff-pixels", diff_args.max_pixels, "Pass with up to N mismatched pixels")
-        ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
+        ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40))
+        ->option_text("N");
     diff_cmd->add_option("--max-diff-ratio", diff_args.max_ratio, "Pass with up to this ratio of mismatched pixels")
-        ->check(kFinite & CLI::Range(0.0, 1.0));
+        ->check(kFinite & CLI::Range(0.0, 1.0))
+        ->option_text("X");
     diff_cmd
         ->add_option("--max-pixels", diff_args.image_pixels, "Largest image read, pixels (default 67108864 = 64 MP)")
-        ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 32));
+        ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 32))
+        ->option_text("N");
 
     std::string frame_scene, frame_out;
     double frame_time = 0.0;
     auto* frame_cmd = app.add_subcommand("frame", "Render the scene at one time into one PNG");
-    frame_cmd->add_option("scene", frame_scene, "Scene file (TOML)")->required();
-    frame_cmd->add_option("--time", frame_time, "Time to render, s (default 0)")->check(kFinite & CLI::Range(0.0, 1e9));
-    frame_cmd->add_option("--out", frame_out, "PNG file to write")->required();
+    frame_cmd->footer(
+        "\nExamples:\n  verletbox frame scenes/galton.toml --time 4 --out galton.png --width 480 --height 640");
+    frame_cmd->add_option("scene", frame_scene, "Scene file (TOML)")->required()->option_text("FILE");
+    frame_cmd->add_option("--time", frame_time, "Time to render, s (default 0)")
+        ->check(kFinite & CLI::Range(0.0, 1e9))
+        ->option_text("T");
+    frame_cmd->add_option("--out", frame_out, "PNG file to write")->required()->option_text("FILE");
     int frame_width = 0, frame_height = 0;
     vbx::GlBackend frame_gl = vbx::default_gl_backend();
     add_gl_option(frame_cmd, frame_gl);
     frame_cmd->add_option("--width", frame_width, "Image width, pixels (default: the scene's)")
-        ->check(CLI::Range(16, 16384));
+        ->check(CLI::Range(16, 16384))
+        ->option_text("N");
     frame_cmd->add_option("--height", frame_height, "Image height, pixels (default: the scene's)")
-        ->check(CLI::Range(16, 16384));
+        ->check(CLI::Range(16, 16384))
+        ->option_text("N");
 
     BenchArgs bench_args;
     auto* bench_cmd = app.add_subcommand("bench", "Time a scene and print CSV: one row per run");
-    bench_cmd->add_option("scene", bench_args.scene, "Scene file (TOML)")->required();
-    bench_cmd->add_option("--frames", bench_args.frames, "Frames to run (default 60)")->check(CLI::Range(1, 1000000));
+    bench_cmd->footer("Examples:\n  verletbox bench scenes/pile_5k.toml --frames 60 --threads 1,2 > bench.csv\n  "
+                      "verletbox bench scenes/galton.toml --box2d");
+    bench_cmd->add_option("scene", bench_args.scene, "Scene file (TOML)")->required()->option_text("FILE");
+    bench_cmd->add_option("--frames", bench_args.frames, "Frames to run (default 60)")
+        ->check(CLI::Range(1, 1000000))
+        ->option_text("N");
     bench_cmd->add_option("--threads", bench_args.threads, "Thread counts, e.g. --threads 1,2 (default: all)")
         ->delimiter(',')
-        ->check(CLI::Range(1u, 256u));
+        ->check(CLI::Range(1u, 256u))
+        ->option_text("N,N,...");
     bench_cmd->add_option("--repeat", bench_args.repeat, "Runs of each thread count (default 1)")
-        ->check(CLI::Range(1, 1000));
+        ->check(CLI::Range(1, 1000))
+        ->option_text("N");
     bench_cmd->add_flag("--box2d", bench_args.box2d, "Time Box2D 2.4.1 on the same scene after each run");
 
     std::string compare_scene, compare_out, compare_json;
     std::int64_t compare_frames = 0;
     unsigned compare_threads = 0;
     auto* compare_cmd = app.add_subcommand("compare", "Run the scene in verletbox and in Box2D 2.4.1 and compare");
-    compare_cmd->add_option("scene", compare_scene, "Scene file (TOML)")->required();
-    compare_cmd->add_option("--out", compare_out, "Side-by-side frames: verletbox | Box2D | difference");
-    compare_cmd->add_option("--json", compare_json, "Write the comparison as JSON");
+    compare_cmd->footer("Examples:\n  verletbox compare scenes/head_on.toml --json head_on.json --out side_by_side");
+    compare_cmd->add_option("scene", compare_scene, "Scene file (TOML)")->required()->option_text("FILE");
+    compare_cmd->add_option("--out", compare_out, "Side-by-side frames: verletbox | Box2D | difference")
+        ->option_text("DIR");
+    compare_cmd->add_option("--json", compare_json, "Write the comparison as JSON")->option_text("FILE");
     compare_cmd->add_option("--frames", compare_frames, "Frames to run (default: the scene's duration)")
-        ->check(CLI::Range(1, 10000000));
+        ->check(CLI::Range(1, 10000000))
+        ->option_text("N");
     compare_cmd->add_option("--threads", compare_threads, "verletbox's threads (default: all)")
-        ->check(CLI::Range(1u, 256u));
+        ->check(CLI::Range(1u, 256u))
+        ->option_text("N");
     bool compare_overwrite = false;
     vbx::GlBackend compare_gl = vbx::default_gl_backend();
     add_gl_option(compare_cmd, compare_gl);
@@ -456,6 +492,7 @@ int main(int argc, char** argv) {
     golden_cmd->require_subcommand(1);
     auto* golden_check_cmd = golden_cmd->add_subcommand(
         "check", "Render each image of MANIFEST and diff it against its reference; exit 0 pass, 1 fail, 2 error");
+    golden_check_cmd->footer("Examples:\n  verletbox golden check golden.toml --junit golden.xml");
     golden_check_cmd->add_option("manifest", golden_args.manifest, "Golden manifest (TOML)")
         ->required()
         ->option_text("FILE");
@@ -467,6 +504,7 @@ int main(int argc, char** argv) {
     add_gl_option(golden_check_cmd, golden_args.gl);
     auto* golden_update_cmd = golden_cmd->add_subcommand(
         "update", "Render the images (all, or the NAMEs given) and write each reference that is new or changed");
+    golden_update_cmd->footer("Examples:\n  verletbox golden update golden.toml marbles");
     golden_update_cmd->add_option("manifest", golden_args.manifest, "Golden manifest (TOML)")
         ->required()
         ->option_text("FILE");
@@ -477,9 +515,13 @@ int main(int argc, char** argv) {
     vbx::ReportOptions report_options;
     auto* report_cmd = app.add_subcommand(
         "report", "Measure speed against error: work-precision, stability map, long energy runs, collisions");
-    report_cmd->add_option("--out", report_options.out_dir, "Folder for index.md, CSVs and plots (default: report)");
-    report_cmd->add_option("--scenes", report_options.scenes_dir,
-                           "Folder holding the reference scenes and pile_5k.toml (default: scenes)");
+    report_cmd->footer("Examples:\n  verletbox report --quick --out report");
+    report_cmd->add_option("--out", report_options.out_dir, "Folder for index.md, CSVs and plots (default: report)")
+        ->option_text("DIR");
+    report_cmd
+        ->add_option("--scenes", report_options.scenes_dir,
+                     "Folder holding the reference scenes and pile_5k.toml (default: scenes)")
+        ->option_text("DIR");
     report_cmd->add_flag("--quick", report_options.quick, "Fewer steps, frames and repeats (under a minute)");
 
     // An unknown command is named, with the closest one (CLI11 would only say that a
