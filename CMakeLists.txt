@@ -79,7 +79,7 @@ if(VERLETBOX_SANITIZE)
   target_link_options(verletbox_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
-# One library per layer (README "How it is built"). A layer sees the headers of what it links and
+# One library per layer (docs/architecture.md). A layer sees the headers of what it links and
 # nothing else: its own folder is on its include path, and so on the path of every layer that
 # links it. The public headers (include/verletbox/) are the only ones installed.
 add_library(verletbox_api INTERFACE)

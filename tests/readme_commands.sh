@@ -7,6 +7,11 @@ readme="$1"; exe="$2"; repo="$(dirname "$readme")"
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
 ln -s "$repo/scenes" "$work/scenes"; ln -s "$repo/tests" "$work/tests"; mkdir -p "$work/out"
 mkdir -p "$work/examples"; cp -r "$repo/examples/golden_test" "$work/examples/golden_test" # golden check writes beside it on a failure
+# The README's scene files (a ```toml block whose first line is "# out/NAME.toml") are written
+# where the commands after them read them: "Your first scene" is run as a reader runs it.
+awk '/^```toml$/ { intoml = 1; file = ""; next } intoml && /^```$/ { intoml = 0; next }
+     intoml && file == "" && /^# out\/[a-z_0-9]+\.toml$/ { file = substr($2, 1); next }
+     intoml && file != "" { print > ("'"$work"'/" file) }' "$readme"
 count=0
 while IFS= read -r line; do
   cmd="${line%%#*}"                       # drop a trailing comment

@@ -1,5 +1,5 @@
 // Collisions in the World, on the shipped scenes: what relaxation with total damping must do
-// (rest, stop, stay inside), the hard cases of README "Shipped scenes" (hard cases), and determinism across threads.
+// (rest, stop, stay inside), the hard cases of docs/scenes.md "Shipped scenes" (hard cases), and determinism across threads.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -208,7 +208,7 @@ TEST(HardCases, MillionStepEnergyDrift) {
     EXPECT_NEAR(r.energy_final, r.energy_initial, 1e-3 * std::abs(r.energy_initial) + 1e-3);
 }
 
-// hard_staggered_damped.toml: the parasitic root grows through a damped run (README "Integrators").
+// hard_staggered_damped.toml: the parasitic root grows through a damped run (docs/physics.md "Integrators").
 TEST(HardCases, StaggeredDampedRunGrows) {
     const RunSummary r = run_scene(shipped("hard_staggered_damped.toml"), {});
     // The true energy decays as e^{-0.8 t} (to 1e-52 of its start at 150 s); staggered's grows

@@ -1,4 +1,4 @@
-// Contact physics (README "Contacts"): no energy from overlap, momentum kept, restitution and
+// Contact physics (docs/physics.md "Contacts"): no energy from overlap, momentum kept, restitution and
 // friction against closed forms, and what the passivity of a contact means on every shipped
 // scene. Each bound is stated with its reason next to it.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Determinism (README "Determinism"): every scene below, run with 1, 2, 3 and 8 threads, ends in
+// Determinism (docs/architecture.md "Determinism"): every scene below, run with 1, 2, 3 and 8 threads, ends in
 // the same state to the last bit, and that state is pinned. A change in any bit of any position
 // or velocity changes the hash; a commit that changes one on purpose says why and pastes the
 // printed value.

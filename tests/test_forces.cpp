@@ -1,4 +1,4 @@
-// The forces of README "Forces", each against its formula or a closed-form motion, run through the
+// The forces of docs/physics.md "Forces", each against its formula or a closed-form motion, run through the
 // World so that the scene loader and the force code are what is tested.
 #include <gtest/gtest.h>
 

@@ -63,7 +63,7 @@ TEST_P(GoldenFrame, MatchesReference) {
         << ref_path << ": " << error << " (verletbox golden update tests/golden/golden.toml writes it)";
     ASSERT_EQ(reference.width, g.width);
     ASSERT_EQ(reference.height, g.height);
-    // Frames are opaque (README "Rendering"): every alpha byte 255, in the frame and its reference.
+    // Frames are opaque (docs/physics.md "Rendering"): every alpha byte 255, in the frame and its reference.
     for (const Rgba8Image* im : {&actual, &reference}) {
         std::size_t translucent = 0;
         for (std::size_t i = 3; i < im->rgba.size(); i += 4) translucent += im->rgba[i] != 255;
@@ -88,7 +88,7 @@ TEST_P(GoldenFrame, MatchesReference) {
     }
 }
 
-// The EGL back end draws the same bytes as OSMesa (README "How it is built"): both render into
+// The EGL back end draws the same bytes as OSMesa (docs/architecture.md): both render into
 // the same RGBA8 framebuffer object with the same rasteriser, so no tolerance is needed.
 TEST_P(GoldenFrame, EglAndOsMesaGiveTheSameBytes) {
     if (!gl_backend_built(GlBackend::egl) || !gl_backend_built(GlBackend::osmesa))

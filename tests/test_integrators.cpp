@@ -26,7 +26,7 @@ IntegratorSettings settings(Method m, VerletStart start = VerletStart::second_or
 
 // --- exact identities --------------------------------------------------------------------------
 
-// README "Integrators": Euler's position error on a projectile is exactly g h t / 2 (it moves with
+// docs/physics.md "Integrators": Euler's position error on a projectile is exactly g h t / 2 (it moves with
 // v_i over the whole step, and v_i is the velocity at the start of the step).
 TEST(Euler, ProjectileErrorIsExactlyGhtOverTwo) {
     const double g = 9.81, x0 = 2.0, v0 = 7.0;
@@ -246,7 +246,7 @@ TEST(Verlet, StableBelowHOmegaTwoUnstableAbove) {
     }
 }
 
-// README "Integrators": staggered is the explicit midpoint rule on half steps. On a damped oscillator
+// docs/physics.md "Integrators": staggered is the explicit midpoint rule on half steps. On a damped oscillator
 // its parasitic root |ρ| ≈ 1 + (h/2)ζω per half step grows as e^{+ζω t} while the true solution
 // decays as e^{-ζω t}: a long damped run must blow up, at that rate.
 TEST(Staggered, DampedRunShowsParasiticGrowth) {

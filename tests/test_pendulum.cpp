@@ -1,4 +1,4 @@
-// README "Pendulum": the exact period (AGM form) against independent formulas, the slides' sign-change
+// docs/physics.md "Pendulum": the exact period (AGM form) against independent formulas, the slides' sign-change
 // period detector, and the numerical period of the angle system converging to the exact one.
 #include <gtest/gtest.h>
 

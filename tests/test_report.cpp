@@ -222,7 +222,7 @@ TEST_F(Report, LongEnergyRunsShowWhatTheoryPredicts) {
     EXPECT_NEAR(e.num(pe, "final_energy_error"), g2 * e.num(pe, "h") * t / 2.0 / e0, 1e-8);
 }
 
-// README "Integrators": the slides' start delays a pendulum released from rest by h/2, so the period from
+// docs/physics.md "Integrators": the slides' start delays a pendulum released from rest by h/2, so the period from
 // the first crossing is off by +h (to 5%); the second-order start's is under h/10.
 TEST_F(Report, SlidesStartShiftsThePendulumPeriodByH) {
     const Csv v = csv("verlet_start.csv");

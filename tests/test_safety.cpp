@@ -1,4 +1,4 @@
-// Hostile and careless inputs, as a user's CI feeds them (README "Safety"): no shell, no
+// Hostile and careless inputs, as a user's CI feeds them (docs/safety.md): no shell, no
 // output over an input or another output, no device or FIFO replaced, bounded inputs, no
 // half-written file and no gap in a frame sequence. Each case reproduces a failure of the
 // tool before these checks, and asserts the refusal, the exit code, and that nothing is lost.

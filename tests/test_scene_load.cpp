@@ -185,7 +185,7 @@ TEST(SceneLoad, TimeFromFpsAndSubsteps) {
     EXPECT_EQ(s.steps(), 480);
 }
 
-// verlet-viscous with gamma keeps γ = δ/h when h changes (README "Integrators").
+// verlet-viscous with gamma keeps γ = δ/h when h changes (docs/physics.md "Integrators").
 TEST(SceneLoad, ViscousGammaScalesWithStep) {
     for (double h : {0.01, 0.001}) {
         const Scene s = load_scene_string(

@@ -48,7 +48,7 @@ TEST(Stability, EulerRadiusIsTheClosedForm) {
 }
 
 // Measured limits within 2% of theory (the bound; they agree to ~1e-8 in fact), and
-// the closed forms README "Integrators" states.
+// the closed forms docs/physics.md "Integrators" states.
 TEST(Stability, LimitsMatchTheory) {
     for (const Case& c : cases()) {
         const double measured = measured_stability_limit(c.method, c.zeta);

@@ -15,7 +15,7 @@
 namespace vbx {
 namespace {
 
-// README "Using it" (exercise 3) from the shipped scene: Euler, h = 0.1, launched up at 5 m/s under g = 10.
+// docs/commands.md (exercise 3) from the shipped scene: Euler, h = 0.1, launched up at 5 m/s under g = 10.
 TEST(Exercise3, EulerStatesAtPointOneTwoThree) {
     World w(load_scene_file(test::scene_path("exercise3.toml")));
     const double x[] = {0.5, 0.9, 1.2}, v[] = {4.0, 3.0, 2.0};

@@ -20,7 +20,7 @@ enum class BroadPhase {
     all_pairs, // every pair: O(N²), the oracle
 };
 
-/// What a contact does to velocities (README "Contacts").
+/// What a contact does to velocities (docs/physics.md "Contacts").
 enum class ContactResponse {
     velocity,  // position passes move positions only; a velocity pass then sets each contact's
                // normal velocity from its approach before the solve (restitution, friction)

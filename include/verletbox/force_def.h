@@ -1,5 +1,5 @@
 #pragma once
-// The forces of README "Forces", as plain data: what a scene or a program declares. Only what is
+// The forces of docs/physics.md "Forces", as plain data: what a scene or a program declares. Only what is
 // declared is stored, and only what is stored is computed. Adding a force kind: its struct and
 // ForceSet member here, its term in forces.cpp, its keys in the scene reader.
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // The time integrators a world can use, as data: their names, and the one table that says what
-// each method is (README "Integrators"). The code that steps them is private to the core.
+// each method is (docs/physics.md "Integrators"). The code that steps them is private to the core.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -60,7 +60,7 @@ struct MethodInfo {
     double stable_h_omega;  // largest stable h·ω on x'' = -ω² x (0: none, as for Euler)
 };
 
-/// The table, in the order of README "Integrators" and of the enum.
+/// The table, in the order of docs/physics.md "Integrators" and of the enum.
 // Stability limits on the undamped oscillator: Verlet, leapfrog and velocity Verlet share the
 // central-difference root |1 - h²ω²/2| ≤ 1, i.e. hω ≤ 2; staggered runs that recurrence on
 // half steps of h/2 with a step of h, also hω < 2; RK4's stability region meets the imaginary

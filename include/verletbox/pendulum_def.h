@@ -1,5 +1,5 @@
 #pragma once
-// The pendulum of README "Pendulum": a 1-DOF angle system, θ'' = -(g/l) sin θ, as a scene
+// The pendulum of docs/physics.md "Pendulum": a 1-DOF angle system, θ'' = -(g/l) sin θ, as a scene
 // declares it.
 #include <verletbox/vec2.h>
 

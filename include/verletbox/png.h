@@ -1,6 +1,6 @@
 #pragma once
-// PNG files of RGBA8 images, through verletbox's own encoder (README "Frames"): written whole or
-// not at all, read with the size limits of README "Safety".
+// PNG files of RGBA8 images, through verletbox's own encoder (docs/physics.md "Rendering"): written whole or
+// not at all, read with the size limits of docs/safety.md.
 #include <string>
 
 #include <verletbox/image.h>

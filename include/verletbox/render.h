@@ -1,6 +1,6 @@
 #pragma once
 // Drawing a scene's world off-screen to RGBA8 images, as `verletbox run --out` and `frame` do
-// (README "Frames"). Each FrameRenderer owns an OpenGL context on the thread that made it.
+// (docs/physics.md "Rendering"). Each FrameRenderer owns an OpenGL context on the thread that made it.
 #include <memory>
 #include <optional>
 #include <string>

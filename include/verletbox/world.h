@@ -1,5 +1,5 @@
 #pragma once
-// The particle world (README "How it works"): flat arrays indexed by particle id, advanced one
+// The particle world (docs/architecture.md): flat arrays indexed by particle id, advanced one
 // step h at a time. Results depend on the definition alone, never on the thread count.
 #include <cstdint>
 #include <memory>

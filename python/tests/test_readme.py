@@ -20,4 +20,4 @@ def test_readme_python_example_runs(tmp_path, monkeypatch, capsys):
     assert "pixels moved" in printed
     assert int(printed.split("pixels moved")[0].split()[-1]) > 0
     assert os.path.getsize(tmp_path / "out" / "galton_py.png") > 1000
-    assert (tmp_path / "out" / "golden" / "balls.png").exists()
+    assert (tmp_path / "out" / "golden" / "galton.png").exists()

@@ -1,5 +1,5 @@
 #pragma once
-// The report's reference problems (README "Speed against error: the report"): scenes from scenes/ whose motion has a
+// The report's reference problems (docs/performance.md "Speed against error"): scenes from scenes/ whose motion has a
 // closed form, and a runner that steps them with any integrator and step size through the same code `verletbox run`
 // uses (the World for particles, the angle system for the pendulum).
 #include <cstdint>

@@ -41,7 +41,7 @@ double run_growth(Method method, double h_omega, double zeta, int steps = 20000)
 /// above hω ≈ 0.015.
 double run_stability_limit(Method method, double zeta, int steps = 20000);
 
-/// The same for each side, with the closed forms where they exist (README "Integrators"): undamped,
+/// The same for each side, with the closed forms where they exist (docs/physics.md "Integrators"): undamped,
 /// Verlet/leapfrog/velocity Verlet/staggered 2, RK4 2√2, Euler 0; damped, Euler 2ζ,
 /// verlet-backward and verlet-viscous 2(√(1+ζ²) - ζ), staggered 0 (its parasitic root).
 double measured_stability_limit(Method method, double zeta);

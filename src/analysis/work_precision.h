@@ -1,5 +1,5 @@
 #pragma once
-// Work–precision measurements on the reference problems (README "Speed against error: the report"): error against the
+// Work–precision measurements on the reference problems (docs/performance.md "Speed against error"): error against the
 // closed form, work as force evaluations and wall time, over a geometric sweep of the step h.
 #include <cstdint>
 #include <optional>
@@ -73,7 +73,7 @@ EnergyRun long_energy_run(const ReferenceProblem& problem, const IntegratorChoic
                           int samples);
 
 /// The pendulum period measured from the first crossing of w = 0 (the slides' formula, from
-/// rest), for the Verlet-start comparison: README "Integrators" says the slides' start is off by +h.
+/// rest), for the Verlet-start comparison: docs/physics.md "Integrators" says the slides' start is off by +h.
 double first_crossing_period(const ReferenceProblem& pendulum, const IntegratorChoice& choice, double h);
 
 } // namespace vbx

@@ -1,5 +1,5 @@
 // verletbox: the command line. All behaviour lives in the library; this file parses flags,
-// checks every path before any work (README "Safety"), calls the library, and maps outcomes
+// checks every path before any work (docs/safety.md), calls the library, and maps outcomes
 // to exit codes: 0 success, 1 I/O or GL failure, 2 bad scene, usage or refused path, 3 the
 // run became non-finite, 130 interrupted (Ctrl-C or SIGTERM). `diff`: 0 same, 1 differ, 2 error.
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// The velocity pass of a contact (README "Contacts"): after the position passes have pushed
+// The velocity pass of a contact (docs/physics.md "Contacts"): after the position passes have pushed
 // circles apart, each contact's relative velocity is set from what it was before the solve.
 // With n the unit normal from circle i to j, v the velocities after the position passes and
 // ṽ those before the solve (the approach), per contact and per wall:

@@ -1,5 +1,5 @@
 #pragma once
-// Evaluating the forces of README "Forces" (their definitions: verletbox/force_def.h).
+// Evaluating the forces of docs/physics.md "Forces" (their definitions: verletbox/force_def.h).
 #include <cstdint>
 #include <optional>
 #include <span>

@@ -1,5 +1,5 @@
 #pragma once
-// Time integrators of README "Integrators", written once for any system of generalised coordinates q
+// Time integrators of docs/physics.md "Integrators", written once for any system of generalised coordinates q
 // (the particle world's 2N coordinates, the pendulum's one angle) with q'' = A(t, q, q').
 //
 // A System provides

@@ -1,5 +1,5 @@
 #pragma once
-// The pendulum of README "Pendulum" as a 1-DOF angle system: θ'' = -(g/l) sin θ, state [θ, w].
+// The pendulum of docs/physics.md "Pendulum" as a 1-DOF angle system: θ'' = -(g/l) sin θ, state [θ, w].
 #include <cmath>
 #include <span>
 #include <vector>

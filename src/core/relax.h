@@ -1,5 +1,5 @@
 #pragma once
-// Relaxation (README "Collisions"): move each overlapping pair of circles apart along the line of
+// Relaxation (docs/physics.md "Collisions"): move each overlapping pair of circles apart along the line of
 // centres until they touch. For a pair with d = c₂ - c₁, û = d/‖d‖, δ = ‖d‖ - r₁ - r₂ < 0:
 //     c₁ ← c₁ + s₁ δ û,   c₂ ← c₂ - s₂ δ û,
 // with shares s₁ + s₂ = 1 (½ each by default, by inverse mass as an option, 0 for a static

@@ -19,7 +19,7 @@
 // stb_image_write's deflate is slow (a 0.9 MP frame: 83 ms at its defaults). Its hook for
 // another compressor takes zlib here: level 1 with the run-length strategy, which on frames of
 // flat colour and anti-aliased edges compresses about as well as level 8 and far faster
-// (measured in README "PNG encoding").
+// (measured in docs/performance.md "Rendering and PNG encoding").
 static unsigned char* vbx_zlib_compress(unsigned char* data, int length, int* out_length, int /*quality*/) {
     z_stream z{};
     if (deflateInit2(&z, 1, Z_DEFLATED, 15, 8, Z_RLE) != Z_OK) return nullptr;

@@ -19,7 +19,7 @@ std::vector<std::uint8_t> encode_png(const std::uint8_t* rgba, int width, int he
 /// appears whole or not at all. Throws std::runtime_error on failure.
 void write_file_atomic(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
-/// What a PNG input may be (README "Safety"): the pixel count is read from the header and
+/// What a PNG input may be (docs/safety.md): the pixel count is read from the header and
 /// refused before anything is decoded, so a small file cannot ask for gigabytes.
 struct PngLimits {
     std::int64_t max_pixels = std::int64_t{64} << 20; // 64 MP: 256 MiB of RGBA8

@@ -1,5 +1,5 @@
 #pragma once
-// Starting another program without a shell (README "Safety"): an argument vector, searched on
+// Starting another program without a shell (docs/safety.md): an argument vector, searched on
 // PATH, so no file name is ever read as shell syntax.
 #include <string>
 #include <vector>

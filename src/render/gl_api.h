@@ -2,7 +2,7 @@
 // The OpenGL functions the renderer calls, as one table filled from the current context's
 // GetProcAddress. No library is linked for GL: the back end loads its own (libOSMesa, libEGL)
 // when the first context is made, so commands that draw nothing never load Mesa
-// (README "How it is built", start-up).
+// (docs/architecture.md, start-up).
 #define GL_GLEXT_PROTOTYPES // declarations only, for the types of the pointers below
 #include <GL/gl.h>
 #include <GL/glext.h>

@@ -1,6 +1,6 @@
 #pragma once
 // A dense pile swept over substeps × relaxation passes, next to Box2D at its iteration counts
-// (README "Speed against error: the report"): speed against the error a pile shows, overlap left and kinetic energy
+// (docs/performance.md "Speed against error"): speed against the error a pile shows, overlap left and kinetic energy
 // left.
 #include <span>
 #include <string>

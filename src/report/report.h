@@ -1,5 +1,5 @@
 #pragma once
-// `verletbox report`: speed against error (README "Speed against error: the report") as a folder of CSVs, gnuplot plots
+// `verletbox report`: speed against error (docs/performance.md "Speed against error") as a folder of CSVs, gnuplot plots
 // and an index.md that embeds them.
 #include <iosfwd>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// What a scene models and where its step is at risk (README "Stability advisories"): the text of `verletbox check`
+// What a scene models and where its step is at risk (docs/physics.md "Stability advisories"): the text of `verletbox check`
 // and the warnings `run` prints before it starts.
 #include <string>
 #include <vector>

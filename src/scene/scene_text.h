@@ -1,5 +1,5 @@
 #pragma once
-// The scene file's text, bounded before the TOML parser sees it (README "Safety"): a regular
+// The scene file's text, bounded before the TOML parser sees it (docs/safety.md): a regular
 // file of at most kMaxSceneBytes, nesting at most kMaxTomlDepth deep, and no non-ASCII
 // character outside strings and comments.
 #include <cstddef>
