@@ -151,5 +151,59 @@ TEST(Box2d, RefusesScenesItCannotRepresent) {
     EXPECT_TRUE(box2d_unsupported(shipped("spring.toml")).empty()); // bodies with forces, no collisions
 }
 
+// compare says when Box2D's own step cannot run the scene: a spring with ω = 200 rad/s at
+// Box2D's 60 Hz step is hω = 3.3, past semi-implicit Euler's limit of 2, so its energy grows
+// (the closed-form amplification of that map is > 1 there); verletbox at 40 substeps
+// (hω = 0.083) keeps it. With [box2d] substeps = 20 (hω = 0.17) the warning goes, and Box2D's
+// energy, averaged over the last second, stays within 10 % of the start (its first-order
+// symplectic step swings it by about hω/2 = 8 % and back, bounded).
+TEST(Box2d, CompareWarnsWhenBox2dsStepIsPastItsLimit) {
+    auto scene = [](int box2d_substeps) {
+        return load_scene_string(R"(
+[world]
+width = 4.0
+height = 4.0
+[time]
+fps = 60
+substeps = 40
+duration = 1.0
+[integrator]
+method = "verlet"
+[[particles]]
+pos = [2.0, 2.1]
+mass = 1.0
+[[forces.anchor]]
+particle = 0
+anchor = [2.0, 2.0]
+ks = 40000.0
+rest = 0.0
+[box2d]
+substeps = )" + std::to_string(box2d_substeps) +
+                                     "\n",
+                                 "stiff.toml");
+    };
+    const Scene stiff = scene(1);
+    const auto advice = box2d_advisories(stiff);
+    ASSERT_FALSE(advice.empty());
+    EXPECT_TRUE(advice[0].warning) << advice[0].text;
+    EXPECT_NE(advice[0].text.find("h*omega = 3.33"), std::string::npos) << advice[0].text;
+    const CompareResult r = compare_scene(stiff, {});
+    EXPECT_GT(r.box2d.energy_last_s_mean, 100.0 * r.box2d.energy_initial);
+    EXPECT_NEAR(r.verletbox.energy_final, r.verletbox.energy_initial, 0.01 * r.verletbox.energy_initial);
+    const std::string table = compare_table(stiff, r);
+    EXPECT_EQ(table.rfind("WARNING: Box2D: stiffest spring", 0), 0u) << table;
+    const std::size_t row = table.find("| total energy");
+    ASSERT_NE(row, std::string::npos);
+    const std::string line = table.substr(row, table.find('\n', row) - row);
+    EXPECT_EQ(line.find("GREW"), line.rfind("GREW")) << line; // once: Box2D's column only
+    EXPECT_GT(line.find("GREW"), line.find(" | ", line.find(" | ") + 3)) << line;
+
+    const Scene fine = scene(20);
+    EXPECT_FALSE(box2d_advisories(fine)[0].warning);
+    const CompareResult f = compare_scene(fine, {});
+    EXPECT_LT(f.box2d.energy_last_s_mean, 1.1 * f.box2d.energy_initial);
+    EXPECT_EQ(compare_table(fine, f).find("GREW"), std::string::npos);
+}
+
 } // namespace
 } // namespace vbx

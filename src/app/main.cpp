@@ -583,6 +583,7 @@ int main(int argc, char** argv) {
             options.out_dir = compare_out;
             options.threads = thread_count(compare_threads);
             options.gl = compare_gl;
+            if (::isatty(STDERR_FILENO)) options.progress = &std::cerr;
             const vbx::CompareResult result = vbx::compare_scene(scene, options);
             fmt::print("{}", vbx::compare_table(scene, result));
             if (json_file) {

@@ -4,12 +4,15 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <ostream>
 
 #include <fmt/format.h>
 
 #include <verletbox/world.h>
 
+#include "advisories.h"
 #include "box2d_reference.h"
+#include "forces.h"
 #include "frame_draw.h"
 #include "frame_output.h"
 #include "render_gl.h"
@@ -94,6 +97,42 @@ std::vector<std::uint8_t> side_by_side(const std::vector<std::uint8_t>& a, const
 
 } // namespace
 
+std::vector<Box2dAdvisory> box2d_advisories(const Scene& s) {
+    std::vector<Box2dAdvisory> out;
+    const double h = s.frame_interval() / s.box2d.substeps;
+    if (const double w = stiffest_omega(s); w > 0.0) {
+        const double hw = h * w;
+        out.push_back(
+            {fmt::format("Box2D: stiffest spring h*omega = {:.3g} at its step h = {:.4g} s (semi-implicit "
+                         "Euler is stable below 2){}",
+                         hw, h,
+                         hw >= 2.0 ? "; its springs are unstable: raise [box2d] substeps to at least " +
+                                         std::to_string(static_cast<int>(std::ceil(hw / 1.9 * s.box2d.substeps)))
+                                   : ""),
+             hw >= 2.0});
+    }
+    if (const double travel = fastest_travel_per_radius(s); travel > 0.0) {
+        // fastest_travel_per_radius is per verletbox step; Box2D's step is h/h_v times longer.
+        const double per_step = travel * h / s.h;
+        double r_min = 1e300;
+        for (const ParticleDef& p : s.particles)
+            if (!p.fixed) r_min = std::min(r_min, p.radius);
+        const double speed = per_step * r_min / h;
+        const Box2dLimits lim = box2d_limits();
+        if (speed * h > lim.max_translation)
+            out.push_back({fmt::format("Box2D: the fastest circle may reach {:.3g} m/s, {:.3g} m per step, past "
+                                       "b2_maxTranslation = {:g} m: Box2D caps it, so it falls slower",
+                                       speed, speed * h, lim.max_translation),
+                           true});
+        if (s.collisions && s.collisions->circles && per_step > 1.0)
+            out.push_back({fmt::format("Box2D: a circle may move {:.3g} radius per step; Box2D's continuous collision "
+                                       "covers static bodies only, so moving circles can pass through each other",
+                                       per_step),
+                           true});
+    }
+    return out;
+}
+
 CompareResult compare_scene(const Scene& s, const CompareOptions& o) {
     if (const std::string why = box2d_unsupported(s); !why.empty())
         throw std::invalid_argument(s.source + ": not comparable with Box2D: " + why);
@@ -124,10 +163,27 @@ CompareResult compare_scene(const Scene& s, const CompareOptions& o) {
 
     Tracker tv, tb;
     const std::size_t n = s.particles.size();
-    double ke_v = 0.0, ke_b = 0.0; // summed over the frames of the last second
+    double ke_v = 0.0, ke_b = 0.0, e_v = 0.0, e_b = 0.0; // summed over the frames of the last second
     std::int64_t ke_frames = 0;
+    // Energy: kinetic + gravity + springs (wind and drag have none to count).
+    std::vector<double> mass;
+    std::vector<std::uint8_t> fixed;
+    for (const ParticleDef& p : s.particles) mass.push_back(p.mass), fixed.push_back(p.fixed ? 1 : 0);
+    auto energy = [&](std::span<const double> x, double kinetic) {
+        return kinetic + potential_energy(s.forces, {x, {}, mass, fixed});
+    };
+    tv.stats.energy_initial = energy(vb.positions(), vb.kinetic_energy());
+    tb.stats.energy_initial = energy(b2.positions(), b2.kinetic_energy());
+    const auto started = Clock::now();
+    auto shown = started;
     render(0);
     for (std::int64_t f = 1; f <= r.frames; ++f) {
+        if (o.progress && Clock::now() - shown > std::chrono::seconds(1)) {
+            shown = Clock::now();
+            *o.progress << fmt::format("\rcompare: frame {}/{} ({:.0f} s)", f, r.frames,
+                                       std::chrono::duration<double>(shown - started).count())
+                        << std::flush;
+        }
         auto t0 = Clock::now();
         for (int k = 0; k < s.substeps; ++k) vb.step();
         auto t1 = Clock::now();
@@ -146,17 +202,25 @@ CompareResult compare_scene(const Scene& s, const CompareOptions& o) {
         tb.observe(s, t, xb, b2.velocities(), b2.overlap_stats());
         if (t >= static_cast<double>(r.frames) * r.frame_interval - kSettleWindow - 0.5 * r.frame_interval) {
             ke_v += vb.kinetic_energy(), ke_b += b2.kinetic_energy();
+            e_v += energy(xv, vb.kinetic_energy()), e_b += energy(xb, b2.kinetic_energy());
             ++ke_frames;
         }
         render(f);
     }
+    if (o.progress && shown != started) *o.progress << "\n";
     if (writer) writer->finish();
     const auto xv = vb.positions(), xb = b2.positions();
     const double end = static_cast<double>(r.frames) * r.frame_interval;
     tv.finish(s, r.frame_interval, end, xv, vb.kinetic_energy(), vb.overlap_stats());
     tb.finish(s, r.frame_interval, end, xb, b2.kinetic_energy(), b2.overlap_stats());
+    tv.stats.energy_final = energy(xv, vb.kinetic_energy());
+    tb.stats.energy_final = energy(xb, b2.kinetic_energy());
     const auto moving = static_cast<double>(
         std::count_if(s.particles.begin(), s.particles.end(), [](const ParticleDef& p) { return !p.fixed; }));
+    if (ke_frames > 0) {
+        tv.stats.energy_last_s_mean = e_v / static_cast<double>(ke_frames);
+        tb.stats.energy_last_s_mean = e_b / static_cast<double>(ke_frames);
+    }
     if (ke_frames > 0 && moving > 0) {
         tv.stats.kinetic_per_circle_last_s_mean = ke_v / static_cast<double>(ke_frames) / moving;
         tb.stats.kinetic_per_circle_last_s_mean = ke_b / static_cast<double>(ke_frames) / moving;
@@ -175,11 +239,14 @@ std::string compare_table(const Scene& s, const CompareResult& r) {
     const EngineStats &v = r.verletbox, &b = r.box2d;
     const Box2dLimits lim = box2d_limits();
     auto t = [](double x) { return x < 0.0 ? std::string("not within the run") : fmt::format("{:.3f} s", x); };
-    std::string out = fmt::format(
-        "{}: {} frames of {:.4g} s; verletbox {} substeps x {} pass(es), Box2D {} step(s) "
-        "per frame at {}/{} iterations, continuous collision {}\n\n",
-        s.source, r.frames, r.frame_interval, s.substeps, s.collisions ? s.collisions->passes : 0, s.box2d.substeps,
-        s.box2d.velocity_iterations, s.box2d.position_iterations, s.box2d.continuous ? "on" : "off");
+    std::string out;
+    for (const Box2dAdvisory& a : box2d_advisories(s)) out += (a.warning ? "WARNING: " : "") + a.text + "\n";
+    if (!out.empty()) out += "\n";
+    out += fmt::format("{}: {} frames of {:.4g} s; verletbox {} substeps x {} pass(es), Box2D {} step(s) "
+                       "per frame at {}/{} iterations, continuous collision {}\n\n",
+                       s.source, r.frames, r.frame_interval, s.substeps, s.collisions ? s.collisions->passes : 0,
+                       s.box2d.substeps, s.box2d.velocity_iterations, s.box2d.position_iterations,
+                       s.box2d.continuous ? "on" : "off");
     out += "| | verletbox | Box2D 2.4.1 |\n|---|---|---|\n";
     out += fmt::format("| wall time (stepping) | {:.3f} s | {:.3f} s |\n", v.wall_seconds, b.wall_seconds);
     const double frames = static_cast<double>(r.frames);
@@ -194,6 +261,19 @@ std::string compare_table(const Scene& s, const CompareResult& r) {
                        b.kinetic_per_circle);
     out += fmt::format("| kinetic energy per circle, mean over the last second | {:.3g} J | {:.3g} J |\n",
                        v.kinetic_per_circle_last_s_mean, b.kinetic_per_circle_last_s_mean);
+    // Energy never grows where nothing supplies it (no wind): an engine whose energy, averaged over
+    // the last second, is more than 10 % above where it started is off. The mean, not the last
+    // frame: a first-order symplectic step (Box2D's) swings the energy by about hω/2 and back.
+    const bool supplied = !s.forces.winds.empty();
+    auto grew = [&](const EngineStats& e) {
+        return !supplied && e.energy_last_s_mean > e.energy_initial + std::max(1e-9, 0.1 * std::abs(e.energy_initial));
+    };
+    auto energy = [&](const EngineStats& e) {
+        return fmt::format("{:.4g} → {:.4g} J{}", e.energy_initial, e.energy_last_s_mean,
+                           grew(e) ? " (GREW: this engine's step is off)" : "");
+    };
+    out += fmt::format("| total energy (kinetic, gravity, springs), start → mean over the last second | {} | {} |\n",
+                       energy(v), energy(b));
     out += fmt::format("| centre-of-mass height | {:.4f} m | {:.4f} m |\n", v.com_height, b.com_height);
     out += fmt::format("| first contact | {} | {} |\n", t(v.first_contact), t(b.first_contact));
     out += fmt::format("| settled (rms speed < 1 cm/s from then on) | {} | {} |\n", t(v.settle_time), t(b.settle_time));
@@ -216,10 +296,11 @@ std::string compare_json(const Scene& s, const CompareResult& r) {
     auto side = [](const EngineStats& e) {
         return fmt::format("{{\"wall_time_s\": {}, \"mean_overlap\": {}, \"max_overlap\": {}, \"contacts\": {}, "
                            "\"kinetic_energy_per_circle\": {}, \"kinetic_energy_per_circle_last_s_mean\": {}, "
-                           "\"com_height\": {}, \"first_contact_s\": {}, \"settle_time_s\": {}}}",
+                           "\"com_height\": {}, \"first_contact_s\": {}, \"settle_time_s\": {}, "
+                           "\"energy_initial\": {}, \"energy_final\": {}, \"energy_last_s_mean\": {}}}",
                            e.wall_seconds, e.overlaps.mean_overlap, e.overlaps.max_overlap, e.overlaps.contacts,
                            e.kinetic_per_circle, e.kinetic_per_circle_last_s_mean, e.com_height, e.first_contact,
-                           e.settle_time);
+                           e.settle_time, e.energy_initial, e.energy_final, e.energy_last_s_mean);
     };
     return fmt::format("{{\n  \"scene\": \"{}\",\n  \"frames\": {},\n  \"verletbox\": {},\n  \"box2d\": {},\n"
                        "  \"max_position_error\": {},\n  \"final_error\": [{}],\n  \"frame_error\": [{}]\n}}\n",
