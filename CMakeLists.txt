@@ -242,6 +242,7 @@ install(TARGETS verletbox_api verletbox_core verletbox_scene verletbox_io verlet
 set_target_properties(verletbox_api PROPERTIES EXPORT_NAME api)
 install(DIRECTORY include/verletbox DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS verletbox RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/verletbox/scenes) # what `report` reads
 install(EXPORT verletboxTargets NAMESPACE verletbox:: DESTINATION ${VERLETBOX_CMAKE_DIR})
 configure_package_config_file(cmake/verletboxConfig.cmake.in ${PROJECT_BINARY_DIR}/verletboxConfig.cmake
                               INSTALL_DESTINATION ${VERLETBOX_CMAKE_DIR})

@@ -333,4 +333,17 @@ TEST_F(Cli, BenchStdoutIsOnlyCsv) {
     EXPECT_NE(read(err).find("ratio:"), std::string::npos);
 }
 
+// Without --scenes, report looks in ./scenes, then beside the binary (installed, or the source
+// tree of a build folder); a binary with neither says to give --scenes, exit 2, before any work.
+TEST_F(Cli, ReportWithoutScenesNamesTheFlag) {
+    const fs::path lone = dir_ / "bin" / "verletbox";
+    fs::create_directories(lone.parent_path());
+    fs::copy_file(VERLETBOX_EXE, lone);
+    const Result r = run_command("cd " + dir_.string() + " && " + lone.string() + " report --quick --out " +
+                                 (dir_ / "rep").string() + " 2>&1");
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("give --scenes DIR"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir_ / "rep"));
+}
+
 } // namespace

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -124,6 +125,21 @@ std::string closest(const std::string& typed, const std::vector<std::string>& na
         if (row[n.size()] < best_d) best_d = row[n.size()], best = n;
     }
     return best;
+}
+
+// The report's scenes when --scenes is not given: ./scenes if it holds them, else the ones
+// beside the binary: PREFIX/share/verletbox/scenes when installed, the source tree's from a
+// build folder (build/PRESET/verletbox). The error names --scenes when none is found.
+std::string default_scenes_dir() {
+    namespace fs = std::filesystem;
+    const auto holds = [](const fs::path& d) { return fs::is_regular_file(d / "pile_5k.toml"); };
+    if (holds("scenes")) return "scenes";
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec)
+        for (const fs::path& d : {exe.parent_path() / "../share/verletbox/scenes", exe.parent_path() / "../../scenes"})
+            if (holds(d)) return d.lexically_normal().string();
+    throw vbx::UsageError("report: no scenes folder (./scenes, or one installed beside the binary); give --scenes DIR");
 }
 
 struct GoldenArgs {
@@ -518,10 +534,11 @@ int main(int argc, char** argv) {
     report_cmd->footer("Examples:\n  verletbox report --quick --out report");
     report_cmd->add_option("--out", report_options.out_dir, "Folder for index.md, CSVs and plots (default: report)")
         ->option_text("DIR");
-    report_cmd
-        ->add_option("--scenes", report_options.scenes_dir,
-                     "Folder holding the reference scenes and pile_5k.toml (default: scenes)")
-        ->option_text("DIR");
+    auto* scenes_opt = report_cmd
+                           ->add_option("--scenes", report_options.scenes_dir,
+                                        "Folder of the reference scenes and pile_5k.toml (default: ./scenes, else "
+                                        "the ones installed beside the binary)")
+                           ->option_text("DIR");
     report_cmd->add_flag("--quick", report_options.quick, "Fewer steps, frames and repeats (under a minute)");
 
     // An unknown command is named, with the closest one (CLI11 would only say that a
@@ -556,6 +573,7 @@ int main(int argc, char** argv) {
         if (*golden_check_cmd) return golden(golden_args, false);
         if (*golden_update_cmd) return golden(golden_args, true);
         if (*report_cmd) {
+            if (scenes_opt->count() == 0) report_options.scenes_dir = default_scenes_dir();
             vbx::OutputPaths paths;
             paths.input(report_options.scenes_dir, "scenes folder");
             paths.folder(report_options.out_dir, "--out");
