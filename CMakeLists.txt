@@ -118,11 +118,11 @@ verletbox_layer(io
   PRIVATE fmt::fmt ZLIB::ZLIB $<BUILD_INTERFACE:stb_headers>)
 verletbox_layer(diff SOURCES src/diff/image_diff.cpp)
 verletbox_layer(render
-  SOURCES src/render/frame_draw.cpp src/render/frame_renderer.cpp src/render/gl_context.cpp
+  SOURCES src/render/frame_draw.cpp src/render/frame_renderer.cpp src/render/gl_context.cpp src/render/label.cpp
           src/render/render_gl.cpp $<$<BOOL:${VERLETBOX_HAVE_OSMESA}>:src/render/gl_osmesa.cpp>
           $<$<BOOL:${VERLETBOX_HAVE_EGL}>:src/render/gl_egl.cpp>
   PUBLIC verletbox_core verletbox_scene
-  PRIVATE ${CMAKE_DL_LIBS})
+  PRIVATE ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:stb_headers>)
 target_include_directories(verletbox_render SYSTEM PRIVATE ${VERLETBOX_GL_INCLUDE_DIR})
 if(VERLETBOX_HAVE_OSMESA)
   target_include_directories(verletbox_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})

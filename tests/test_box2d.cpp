@@ -5,16 +5,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include <verletbox/scene_load.h>
 
 #include "box2d_reference.h"
 #include "compare.h"
+#include "png_io.h"
 #include "test_support.h"
 
 namespace vbx {
 namespace {
+
+namespace fs = std::filesystem;
 
 Scene shipped(const char* name) { return load_scene_file(test::scene_path(name)); }
 
@@ -203,6 +207,50 @@ substeps = )" + std::to_string(box2d_substeps) +
     const CompareResult f = compare_scene(fine, {});
     EXPECT_LT(f.box2d.energy_last_s_mean, 1.1 * f.box2d.energy_initial);
     EXPECT_EQ(compare_table(fine, f).find("GREW"), std::string::npos);
+}
+
+// compare's frames: three labelled panels with dividers. At t = 0 both engines hold the same
+// state, so the overlay panel is all "both" (white) where there are circles and has no orange
+// or blue pixel; its white area equals the circles' area in the verletbox panel.
+TEST(Box2d, CompareFramesAreLabelledWithAnOverlay) {
+    const fs::path dir = fs::path(testing::TempDir()) / "cmp_frames";
+    fs::remove_all(dir);
+    Scene s = load_scene_file(test::scene_path("head_on.toml"));
+    CompareOptions o;
+    o.frames = 1;
+    o.out_dir = dir.string();
+    compare_scene(s, o);
+    std::vector<std::uint8_t> rgba;
+    int w = 0, h = 0;
+    std::string error;
+    ASSERT_TRUE(read_png((dir / "frame_000000.png").string(), rgba, w, h, error)) << error;
+    const RenderDef rd = s.render.value_or(RenderDef{});
+    ASSERT_EQ(w, 3 * rd.width + 4);
+    ASSERT_EQ(h, rd.height + 24);
+    auto px = [&](int x, int y) {
+        const std::uint8_t* p = &rgba[4 * (static_cast<std::size_t>(y) * w + x)];
+        return (std::uint32_t{p[0]} << 16) | (std::uint32_t{p[1]} << 8) | p[2];
+    };
+    for (int y = 0; y < h; ++y) { // the dividers
+        EXPECT_EQ(px(rd.width, y), 0x8c8c8cu);
+        EXPECT_EQ(px(2 * rd.width + 3, y), 0x8c8c8cu);
+    }
+    int text[3] = {0, 0, 0}; // label pixels in each panel's bar
+    for (int panel = 0; panel < 3; ++panel)
+        for (int y = 0; y < 24; ++y)
+            for (int x = 0; x < rd.width; ++x) text[panel] += px(panel * (rd.width + 2) + x, y) != 0;
+    for (int n : text) EXPECT_GT(n, 100);
+    std::size_t circle = 0, both = 0, alone = 0;
+    for (int y = 24; y < h; ++y)
+        for (int x = 0; x < rd.width; ++x) {
+            circle += px(x, y) != rd.background;
+            const std::uint32_t o_px = px(2 * (rd.width + 2) + x, y);
+            both += o_px == 0xebebebu;
+            alone += o_px == 0xff9628u || o_px == 0x3c8cffu;
+        }
+    EXPECT_GT(circle, 500u);
+    EXPECT_EQ(both, circle);
+    EXPECT_EQ(alone, 0u);
 }
 
 } // namespace

@@ -15,6 +15,7 @@
 #include "forces.h"
 #include "frame_draw.h"
 #include "frame_output.h"
+#include "label.h"
 #include "render_gl.h"
 #include "simulation.h"
 
@@ -77,21 +78,61 @@ struct Tracker {
     }
 };
 
-// [verletbox | Box2D | 4 × |difference|], each panel width × height.
+// Compare frames: [verletbox | Box2D | overlay], each panel width × height under a label bar,
+// with a divider between panels. The overlay shows where each engine has a circle: verletbox
+// only in orange, Box2D only in blue, both in white (a pixel "has a circle" when it is not the
+// background colour).
+constexpr int kLabelBar = 24, kDivider = 2;
+constexpr std::uint32_t kOnlyVerletbox = 0xff9628, kOnlyBox2d = 0x3c8cff, kBoth = 0xebebeb, kDividerRgb = 0x8c8c8c;
+
+struct Panels {
+    int width, height; // one panel, without its label bar
+    int frame_width() const { return 3 * width + 2 * kDivider; }
+    int frame_height() const { return height + kLabelBar; }
+};
+
 std::vector<std::uint8_t> side_by_side(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
-                                       int width, int height) {
-    std::vector<std::uint8_t> out(static_cast<std::size_t>(3 * width) * height * 4);
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
-            const std::size_t src = 4 * (static_cast<std::size_t>(y) * width + x);
-            const std::size_t row = static_cast<std::size_t>(y) * 3 * width;
-            for (int c = 0; c < 4; ++c) {
+                                       const Panels& p, std::uint32_t background, double t) {
+    const int fw = p.frame_width(), fh = p.frame_height();
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(fw) * fh * 4, 0);
+    auto put = [&](int x, int y, std::uint32_t rgb) {
+        std::uint8_t* q = &out[4 * (static_cast<std::size_t>(y) * fw + x)];
+        q[0] = (rgb >> 16) & 0xff, q[1] = (rgb >> 8) & 0xff, q[2] = rgb & 0xff, q[3] = 255;
+    };
+    for (int y = 0; y < fh; ++y)
+        for (int x = 0; x < fw; ++x) put(x, y, y < kLabelBar ? 0x000000 : background);
+    const std::uint8_t bg[3] = {static_cast<std::uint8_t>(background >> 16), static_cast<std::uint8_t>(background >> 8),
+                                static_cast<std::uint8_t>(background)};
+    for (int y = 0; y < p.height; ++y)
+        for (int x = 0; x < p.width; ++x) {
+            const std::size_t src = 4 * (static_cast<std::size_t>(y) * p.width + x);
+            const std::size_t row = static_cast<std::size_t>(y + kLabelBar) * fw;
+            bool in_a = false, in_b = false;
+            for (int c = 0; c < 3; ++c) {
                 out[4 * (row + x) + c] = a[src + c];
-                out[4 * (row + width + x) + c] = b[src + c];
-                const int d = std::abs(static_cast<int>(a[src + c]) - static_cast<int>(b[src + c]));
-                out[4 * (row + 2 * width + x) + c] = c == 3 ? 255 : static_cast<std::uint8_t>(std::min(255, 4 * d));
+                out[4 * (row + p.width + kDivider + x) + c] = b[src + c];
+                in_a |= a[src + c] != bg[c];
+                in_b |= b[src + c] != bg[c];
             }
+            out[4 * (row + x) + 3] = out[4 * (row + p.width + kDivider + x) + 3] = 255;
+            if (in_a || in_b)
+                put(2 * (p.width + kDivider) + x, y + kLabelBar,
+                    in_a && in_b ? kBoth
+                    : in_a       ? kOnlyVerletbox
+                                 : kOnlyBox2d);
         }
+    for (int y = 0; y < fh; ++y)
+        for (int d = 0; d < kDivider; ++d) {
+            put(p.width + d, y, kDividerRgb);
+            put(2 * p.width + kDivider + d, y, kDividerRgb);
+        }
+    const std::string time = fmt::format("t = {:.3f} s", t);
+    draw_label(out, fw, fh, 6, 5, "verletbox   " + time, 0xffffff);
+    draw_label(out, fw, fh, p.width + kDivider + 6, 5, "Box2D 2.4.1   " + time, 0xffffff);
+    int x = 2 * (p.width + kDivider) + 6;
+    x += draw_label(out, fw, fh, x, 5, "verletbox only ", kOnlyVerletbox);
+    x += draw_label(out, fw, fh, x, 5, "Box2D only ", kOnlyBox2d);
+    draw_label(out, fw, fh, x, 5, "both", kBoth);
     return out;
 }
 
@@ -147,7 +188,8 @@ CompareResult compare_scene(const Scene& s, const CompareOptions& o) {
     const RenderDef rd = s.render.value_or(RenderDef{});
     if (!o.out_dir.empty()) {
         renderer = std::make_unique<Renderer>(rd.width, rd.height, s.width, s.height, rd.background, o.gl);
-        writer = std::make_unique<FrameWriter>(o.out_dir, 3 * rd.width, rd.height, 2);
+        writer = std::make_unique<FrameWriter>(o.out_dir, Panels{rd.width, rd.height}.frame_width(),
+                                               Panels{rd.width, rd.height}.frame_height(), 2);
     }
     const bool speed = s.render && s.render->color == ColorMode::speed;
     auto render = [&](std::int64_t frame) {
@@ -158,7 +200,8 @@ CompareResult compare_scene(const Scene& s, const CompareOptions& o) {
         renderer->draw(frame_for_state(s, b2.positions(), speed ? b2.velocities() : std::span<const double>{},
                                        1.0 / renderer->scale()));
         renderer->read_rgba(b);
-        writer->submit(frame, side_by_side(a, b, rd.width, rd.height));
+        writer->submit(frame, side_by_side(a, b, Panels{rd.width, rd.height}, rd.background,
+                                           static_cast<double>(frame) * r.frame_interval));
     };
 
     Tracker tv, tb;
