@@ -233,7 +233,8 @@ TEST_F(Cli, CompareTableFramesAndRefusal) {
     int w = 0, h = 0;
     std::string error;
     ASSERT_TRUE(vbx::read_png((out / "frame_000010.png").string(), rgba, w, h, error)) << error;
-    EXPECT_EQ(w, 3 * 800);
+    EXPECT_EQ(w, 3 * 800 + 2 * 2); // three panels and two 2-pixel dividers
+    EXPECT_EQ(h, 800 + 24);        // under a label bar
     const Result refused = run("compare " + vbx::test::scene_path("pendulum_90.toml"));
     EXPECT_EQ(refused.code, 2);
     EXPECT_NE(refused.out.find("not comparable with Box2D: a pendulum scene"), std::string::npos) << refused.out;

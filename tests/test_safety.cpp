@@ -538,15 +538,16 @@ TEST_F(Safety, FuzzFindingEmptyDataChunkDecodes) {
 }
 
 // Every input the fuzzers ever found, through the command line: a clear refusal or a result,
-// never a crash (this suite also runs under ASan + UBSan).
+// never a crash or a hang (this suite also runs under ASan + UBSan; a million circles on a tall
+// lattice once took check's overlap count O(N^1.5) pair tests, past libFuzzer's 30 s).
 TEST_F(Safety, EveryFuzzFindingIsHandled) {
     int scenes = 0, pngs = 0;
     for (const auto& e : fs::directory_iterator(std::string(VERLETBOX_SOURCE_DIR) + "/fuzz/regressions")) {
         const std::string name = e.path().filename().string(), path = e.path().string();
         if (name.rfind("fuzz_scene-", 0) == 0) {
             const Result r = run("check " + path);
-            EXPECT_EQ(r.code, 2) << name << ": " << r.out;
-            EXPECT_NE(r.out.find(path + ":"), std::string::npos) << r.out; // located
+            EXPECT_TRUE(r.code == 0 || r.code == 2) << name << ": " << r.out;
+            if (r.code == 2) EXPECT_NE(r.out.find(path + ":"), std::string::npos) << r.out; // located
             ++scenes;
         } else if (name.rfind("fuzz_png-", 0) == 0) {
             const Result r = run("diff " + path + " " + path);

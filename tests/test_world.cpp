@@ -177,6 +177,16 @@ radius = 0.5
     EXPECT_EQ(o.b, 1u);
     EXPECT_EQ(warnings_with(three, "packing")[0].rfind("- ", 0), 0u); // 0.79 m² of 100 m²: fine
 
+    // 10,000 circles on one point: 5e7 overlapping pairs. The count stops at kMaxOverlapTests
+    // pair tests and says it is a lower bound ("at least").
+    Scene heap = three;
+    heap.particles.assign(10'000, heap.particles[0]);
+    const InitialOverlaps many = initial_overlaps(heap);
+    EXPECT_FALSE(many.complete);
+    EXPECT_GE(many.pairs, kMaxOverlapTests - 10'000);
+    EXPECT_LE(many.pairs, kMaxOverlapTests + 10'000);
+    EXPECT_NE(warnings_with(heap, "overlaps at t = 0")[0].find("at least"), std::string::npos);
+
     // Exactly touching (the hexagonal rest pile) and a loose lattice: no overlap reported.
     for (const char* name : {"rest_hex.toml", "pile_5k.toml"}) {
         const Scene s = load_scene_file(test::scene_path(name));

@@ -100,36 +100,55 @@ std::vector<std::string> describe(const Scene& s) {
 }
 
 InitialOverlaps initial_overlaps(const Scene& s) {
-    // Sweep and prune along x: circles sorted by their left edge, each tested against those
-    // whose left edge is before its right edge. Pairs of two static circles are left out.
+    // A uniform grid of cells one largest diameter wide: circles sorted by cell, each tested
+    // against the circles of its own cell and of the 4 cells after it (each pair once). Pair
+    // tests stop at kMaxOverlapTests, so a scene of a million coincident circles costs seconds,
+    // not hours; the count is then a lower bound.
     const std::size_t n = s.particles.size();
-    std::vector<std::uint32_t> order(n);
-    for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
-    auto left = [&](std::uint32_t i) { return s.particles[i].position.x - s.particles[i].radius; };
-    std::sort(order.begin(), order.end(),
-              [&](std::uint32_t a, std::uint32_t b) { return left(a) < left(b) || (left(a) == left(b) && a < b); });
+    double cell = 0.0;
+    for (const ParticleDef& p : s.particles) cell = std::max(cell, 2.0 * p.radius);
     InitialOverlaps o;
-    for (std::size_t k = 0; k < n; ++k) {
-        const ParticleDef& p = s.particles[order[k]];
-        const double right = p.position.x + p.radius;
-        for (std::size_t l = k + 1; l < n && left(order[l]) < right; ++l) {
-            const ParticleDef& q = s.particles[order[l]];
-            if (p.fixed && q.fixed) continue;
-            const double dx = q.position.x - p.position.x, dy = q.position.y - p.position.y, r = p.radius + q.radius;
-            if (dx * dx + dy * dy >= r * r) continue;
-            const double depth = r - std::sqrt(dx * dx + dy * dy);
-            // Circles placed exactly touching (a packed lattice) overlap by rounding, ~1e-16 r:
-            // below 1e-9 of the radii they count as touching.
-            if (depth <= 1e-9 * r) continue;
-            ++o.pairs;
-            if (depth > o.worst) {
-                o.worst = depth;
-                o.worst_fraction = depth / std::min(p.radius, q.radius);
-                o.a = std::min(order[k], order[l]);
-                o.b = std::max(order[k], order[l]);
-            }
+    if (n < 2 || !(cell > 0.0)) return o;
+    struct Key {
+        std::int64_t cx, cy;
+        std::uint32_t id;
+        bool operator<(const Key& k) const { return cx != k.cx ? cx < k.cx : cy != k.cy ? cy < k.cy : id < k.id; }
+    };
+    std::vector<Key> keys(n);
+    for (std::uint32_t i = 0; i < n; ++i)
+        keys[i] = {static_cast<std::int64_t>(std::floor(s.particles[i].position.x / cell)),
+                   static_cast<std::int64_t>(std::floor(s.particles[i].position.y / cell)), i};
+    std::sort(keys.begin(), keys.end());
+    std::size_t tests = 0;
+    auto test = [&](std::uint32_t i, std::uint32_t j) {
+        const ParticleDef &p = s.particles[i], &q = s.particles[j];
+        if (p.fixed && q.fixed) return;
+        ++tests;
+        const double dx = q.position.x - p.position.x, dy = q.position.y - p.position.y, r = p.radius + q.radius;
+        if (dx * dx + dy * dy >= r * r) return;
+        const double depth = r - std::sqrt(dx * dx + dy * dy);
+        // Circles placed exactly touching (a packed lattice) overlap by rounding, ~1e-16 r:
+        // below 1e-9 of the radii they count as touching.
+        if (depth <= 1e-9 * r) return;
+        ++o.pairs;
+        if (depth > o.worst) {
+            o.worst = depth;
+            o.worst_fraction = depth / std::min(p.radius, q.radius);
+            o.a = std::min(i, j), o.b = std::max(i, j);
+        }
+    };
+    const std::pair<int, int> forward[] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
+    for (std::size_t k = 0; k < n && tests < kMaxOverlapTests; ++k) {
+        const Key& me = keys[k];
+        for (std::size_t l = k + 1; l < n && keys[l].cx == me.cx && keys[l].cy == me.cy; ++l) test(me.id, keys[l].id);
+        for (auto [dx, dy] : forward) {
+            const Key lo{me.cx + dx, me.cy + dy, 0};
+            for (auto it = std::lower_bound(keys.begin(), keys.end(), lo);
+                 it != keys.end() && it->cx == lo.cx && it->cy == lo.cy; ++it)
+                test(me.id, it->id);
         }
     }
+    o.complete = tests < kMaxOverlapTests;
     return o;
 }
 
@@ -220,9 +239,9 @@ std::vector<Advisory> advisories(const Scene& s) {
             const bool velocity = s.collisions->response == ContactResponse::velocity;
             out.push_back(
                 {fmt::format(
-                     "overlaps at t = 0: {} pair(s), the worst particles {} and {} by {:.3g} m ({:.0f} % of the "
+                     "overlaps at t = 0: {}{} pair(s), the worst particles {} and {} by {:.3g} m ({:.0f} % of the "
                      "smaller radius); {}",
-                     o.pairs, o.a, o.b, o.worst, 100.0 * o.worst_fraction,
+                     o.complete ? "" : "at least ", o.pairs, o.a, o.b, o.worst, 100.0 * o.worst_fraction,
                      velocity ? "they are pushed apart before the first step as positions only, at no speed"
                               : "response = \"positions\" turns each push into outward speed (energy)"),
                  true});

@@ -1,6 +1,8 @@
 #pragma once
-// What a scene models and where its step is at risk (docs/physics.md "Stability advisories"): the text of `verletbox check`
-// and the warnings `run` prints before it starts.
+// What a scene models and where its step is at risk (docs/physics.md "Stability advisories"): the text of `verletbox
+// check` and the warnings `run` prints before it starts.
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,7 +18,10 @@ struct InitialOverlaps {
     std::size_t pairs = 0;
     double worst = 0.0, worst_fraction = 0.0; // m, and of the smaller radius
     std::uint32_t a = 0, b = 0;               // the deepest pair's ids
+    bool complete = true;                     // false: kMaxOverlapTests reached, `pairs` is a lower bound
 };
+/// Pair tests initial_overlaps() makes at most (about a second).
+inline constexpr std::size_t kMaxOverlapTests = 20'000'000;
 InitialOverlaps initial_overlaps(const Scene& s);
 
 struct Advisory {
