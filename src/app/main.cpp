@@ -531,7 +531,8 @@ int main(int argc, char** argv) {
     vbx::ReportOptions report_options;
     auto* report_cmd = app.add_subcommand(
         "report", "Measure speed against error: work-precision, stability map, long energy runs, collisions");
-    report_cmd->footer("Examples:\n  verletbox report --quick --out report");
+    report_cmd->footer("Examples:\n  verletbox report --quick --out report\n  verletbox report --collisions "
+                       "my_pile.toml --out pile_report");
     report_cmd->add_option("--out", report_options.out_dir, "Folder for index.md, CSVs and plots (default: report)")
         ->option_text("DIR");
     auto* scenes_opt = report_cmd
@@ -540,6 +541,10 @@ int main(int argc, char** argv) {
                                         "the ones installed beside the binary)")
                            ->option_text("DIR");
     report_cmd->add_flag("--quick", report_options.quick, "Fewer steps, frames and repeats (under a minute)");
+    report_cmd
+        ->add_option("--collisions", report_options.collisions_scene,
+                     "Only the collision sweep against Box2D, on this scene (yours)")
+        ->option_text("FILE");
 
     // An unknown command is named, with the closest one (CLI11 would only say that a
     // subcommand is required).
@@ -573,9 +578,13 @@ int main(int argc, char** argv) {
         if (*golden_check_cmd) return golden(golden_args, false);
         if (*golden_update_cmd) return golden(golden_args, true);
         if (*report_cmd) {
-            if (scenes_opt->count() == 0) report_options.scenes_dir = default_scenes_dir();
             vbx::OutputPaths paths;
-            paths.input(report_options.scenes_dir, "scenes folder");
+            if (!report_options.collisions_scene.empty()) {
+                paths.input(report_options.collisions_scene, "scene file");
+            } else {
+                if (scenes_opt->count() == 0) report_options.scenes_dir = default_scenes_dir();
+                paths.input(report_options.scenes_dir, "scenes folder");
+            }
             paths.folder(report_options.out_dir, "--out");
             paths.check(); // the report makes its folder once its scenes are read
             report_options.progress = &std::cerr;

@@ -9,6 +9,9 @@
 
 #include <verletbox/scene_load.h>
 
+#include <verletbox/errors.h>
+
+#include "box2d_reference.h"
 #include "report_sections.h"
 
 namespace vbx {
@@ -53,18 +56,24 @@ void write_report(const ReportOptions& o) {
     const auto start = std::chrono::steady_clock::now();
     // Every scene is read before anything is written: a bad one leaves no folder behind.
     std::vector<ProblemResults> all;
+    const bool only_collisions = !o.collisions_scene.empty();
     for (const char* name : report::kReferenceScenes) {
+        if (only_collisions) break;
         ProblemResults pr{reference_problem(load_scene_file(o.scenes_dir + "/" + name + ".toml")), {}, {}, {}};
         pr.suit = suitable_integrators(pr.problem);
         all.push_back(std::move(pr));
     }
-    const Scene pile = load_scene_file(o.scenes_dir + "/pile_5k.toml");
+    const Scene pile = load_scene_file(only_collisions ? o.collisions_scene : o.scenes_dir + "/pile_5k.toml");
+    if (const std::string why = box2d_unsupported(pile); !why.empty())
+        throw UsageError(pile.source + ": the collision sweep runs Box2D: " + why);
+    if (!pile.collisions) throw UsageError(pile.source + ": the collision sweep needs a scene with [collisions]");
     const ReportFolder out(o.out_dir);
     const Plan plan = report::plan_for(o.quick);
     const BuildStamp stamp = build_stamp();
     report::Context context{out, all, pile, plan, o.progress};
     std::vector<std::string> parts;
-    for (const report::Section& section : kSections) parts.push_back(section.write(context));
+    for (const report::Section& section : kSections)
+        if (!only_collisions || section.write == &report::collision_section) parts.push_back(section.write(context));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     std::string md = fmt::format("# verletbox: speed against error{}\n\n", o.quick ? " (quick)" : "");

@@ -10,6 +10,7 @@ struct ReportOptions {
     std::string out_dir = "report";
     std::string scenes_dir = "scenes"; // where projectile.toml, spring.toml, … and pile_5k.toml are
     bool quick = false;                // fewer steps, frames and repeats: for CI, under a minute
+    std::string collisions_scene;      // set: only the collision sweep, on this scene (a user's)
     std::ostream* progress = nullptr;  // one line per section, or nothing
 };
 

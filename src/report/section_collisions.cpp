@@ -1,4 +1,5 @@
-// Report section: the collision sweep of pile_5k against Box2D 2.4.1, with its Pareto fronts.
+// Report section: the collision sweep of a pile (pile_5k, or the scene of --collisions) against
+// Box2D 2.4.1, with its Pareto fronts.
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -84,11 +85,12 @@ std::string collision_section(Context& ctx) {
     [[maybe_unused]] const Plan& plan = ctx.plan;
     const Scene& pile = ctx.pile;
     std::string md = fmt::format(
-        "## Collisions\n\n`pile_5k.toml` (5000 circles settling into a box) for {} frames at each substeps × "
+        "## Collisions\n\n`{}` ({} circles) for {} frames at each substeps × "
         "passes, and Box2D 2.4.1 at each velocity-iteration count (position iterations {}, continuous collision {}). "
         "Overlaps and kinetic energy are read at the end. A row is on the Pareto front when no other row is both "
         "faster and closer (mean overlap, or kinetic energy left).\n\n",
-        plan.collisions.frames, pile.box2d.position_iterations, pile.box2d.continuous ? "on" : "off");
+        pile.source, pile.particles.size(), plan.collisions.frames, pile.box2d.position_iterations,
+        pile.box2d.continuous ? "on" : "off");
     return md + body(out, ctx.pile, plan, ctx.progress);
 }
 
