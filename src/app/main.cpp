@@ -293,8 +293,15 @@ int bench(const BenchArgs& args) {
     fmt::print("{}\n", args.box2d ? vbx::kBenchEngineHeader : vbx::kBenchHeader);
     std::fflush(stdout);
     double vb_ms = 0.0, b2_ms = 0.0;
+    // On a terminal, which run is going (stderr: stdout stays CSV).
+    const bool progress = ::isatty(STDERR_FILENO) != 0;
+    const std::size_t runs = static_cast<std::size_t>(args.repeat) * counts.size();
+    std::size_t run_index = 0;
     for (int r = 0; r < args.repeat; ++r)
         for (unsigned t : counts) {
+            if (progress)
+                fmt::print(stderr, "bench: run {}/{}, {} thread(s), {} frames{}\n", ++run_index, runs, thread_count(t),
+                           args.frames, args.box2d ? ", then Box2D" : "");
             const vbx::BenchRow v = vbx::bench_scene(scene, args.frames, thread_count(t));
             fmt::print("{}{}\n", args.box2d ? "verletbox," : "", vbx::bench_csv_row(v));
             std::fflush(stdout);
