@@ -22,6 +22,9 @@ cmake --install build/ci --prefix "$prefix" >/dev/null
 cmake -S examples/golden_test -B "$outside" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$outside" -j"$jobs"
 ctest --test-dir "$outside" --output-on-failure
+# The installed Python module imports from where cmake --install put it, and runs.
+PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
+  "import verletbox as vb; w = vb.World(vb.load_scene('scenes/drop.toml')); w.step(10); print('installed module:', w.state_hash())"
 
 echo "== test: fuzz (tools/fuzz.sh 60)"
 bash tools/fuzz.sh 60
