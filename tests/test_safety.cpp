@@ -547,7 +547,9 @@ TEST_F(Safety, EveryFuzzFindingIsHandled) {
         if (name.rfind("fuzz_scene-", 0) == 0) {
             const Result r = run("check " + path);
             EXPECT_TRUE(r.code == 0 || r.code == 2) << name << ": " << r.out;
-            if (r.code == 2) EXPECT_NE(r.out.find(path + ":"), std::string::npos) << r.out; // located
+            if (r.code == 2) {
+                EXPECT_NE(r.out.find(path + ":"), std::string::npos) << r.out; // located
+            }
             ++scenes;
         } else if (name.rfind("fuzz_png-", 0) == 0) {
             const Result r = run("diff " + path + " " + path);
