@@ -187,6 +187,12 @@ radius = 0.5
     EXPECT_LE(many.pairs, kMaxOverlapTests + 10'000);
     EXPECT_NE(warnings_with(heap, "overlaps at t = 0")[0].find("at least"), std::string::npos);
 
+    // Tiny circles far out (cell coordinates past int64 before clamping): counted, not UB.
+    Scene far = three;
+    for (ParticleDef& p : far.particles) p.radius = 1e-12, p.position.x += 1e9 - 10.0;
+    far.particles[1].position = far.particles[0].position;
+    EXPECT_EQ(initial_overlaps(far).pairs, 1u);
+
     // Exactly touching (the hexagonal rest pile) and a loose lattice: no overlap reported.
     for (const char* name : {"rest_hex.toml", "pile_5k.toml"}) {
         const Scene s = load_scene_file(test::scene_path(name));

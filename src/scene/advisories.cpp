@@ -114,10 +114,14 @@ InitialOverlaps initial_overlaps(const Scene& s) {
         std::uint32_t id;
         bool operator<(const Key& k) const { return cx != k.cx ? cx < k.cx : cy != k.cy ? cy < k.cy : id < k.id; }
     };
+    // Cell coordinates clamped well inside int64 (a 1e-12 m circle at 1e9 m is cell 5e20): the
+    // cast is then defined, and far cells still never touch.
+    auto cell_of = [cell](double v) {
+        return static_cast<std::int64_t>(std::clamp(std::floor(v / cell), -4e18, 4e18));
+    };
     std::vector<Key> keys(n);
     for (std::uint32_t i = 0; i < n; ++i)
-        keys[i] = {static_cast<std::int64_t>(std::floor(s.particles[i].position.x / cell)),
-                   static_cast<std::int64_t>(std::floor(s.particles[i].position.y / cell)), i};
+        keys[i] = {cell_of(s.particles[i].position.x), cell_of(s.particles[i].position.y), i};
     std::sort(keys.begin(), keys.end());
     std::size_t tests = 0;
     auto test = [&](std::uint32_t i, std::uint32_t j) {
