@@ -1,5 +1,6 @@
 // Collisions in the World, on the shipped scenes: what relaxation with total damping must do
-// (rest, stop, stay inside), the hard cases of docs/scenes.md "Shipped scenes" (hard cases), and determinism across threads.
+// (rest, stop, stay inside), the hard cases of docs/scenes.md "Shipped scenes" (hard cases), and determinism across
+// threads.
 #include <gtest/gtest.h>
 
 #include <cmath>

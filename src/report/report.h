@@ -1,6 +1,6 @@
 #pragma once
-// `verletbox report`: speed against error (docs/performance.md "Speed against error") as a folder of CSVs, gnuplot plots
-// and an index.md that embeds them.
+// `verletbox report`: speed against error (docs/performance.md "Speed against error") as a folder of CSVs, gnuplot
+// plots and an index.md that embeds them.
 #include <iosfwd>
 #include <string>
 

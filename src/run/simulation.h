@@ -26,7 +26,7 @@ struct RunOptions {
     std::string video;                       // pipe frames to ffmpeg into this file (empty: no video)
     unsigned encode_threads = 2;             // PNG workers
     const std::atomic<bool>* stop = nullptr; // once true: finish the frame in hand, then stop
-    GlBackend gl = default_gl_backend();        // where frames get their OpenGL context
+    GlBackend gl = default_gl_backend();     // where frames get their OpenGL context
 };
 
 /// Where a rendered run's time went, s (encode is summed over the PNG workers).
