@@ -4,24 +4,9 @@ import numpy as np
 import pytest
 
 import verletbox as vb
+from conftest import CIRCLE_SCENE
 
-SCENE = """
-[world]
-width = 4.0
-height = 2.0
-
-[time]
-h = 0.01
-duration = 1.0
-
-[[particles]]
-pos = [%s, 1.0]
-radius = 0.4
-
-[render]
-width = 120
-height = 60
-"""
+SCENE = CIRCLE_SCENE
 
 
 def frame(x):
