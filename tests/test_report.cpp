@@ -1,5 +1,6 @@
 // `verletbox report --quick`, made once for the test run, read back from its CSVs: fitted orders
 // against theory, stability limits against theory, and no run missing or hidden.
+#include <array>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -289,16 +290,18 @@ TEST_F(Report, IndexEmbedsRealPlotsAndIsStamped) {
 }
 
 // Every plot shows its data, not just its legend: inside the plot area (the pixels gnuplot
-// reports in NAME.area.txt; the key sits outside it), count the pixels of each of the report's
-// ten series colours. A blank plot (gnuplot run before its CSV was written, as the stability
-// plots once were on a fresh folder) has none; a plot of two or more series must show at
-// least two. Series that coincide exactly (methods with equal errors) hide each other, so the
-// bound is two, not the number of series.
+// reports in NAME.area.txt, one line per panel; the key sits outside it), count the pixels of
+// each of the report's ten series colours. A blank plot (gnuplot run before its CSV was
+// written, as the stability plots once were on a fresh folder) has none. A one-panel plot of
+// two or more series must show at least two: series that coincide exactly hide each other
+// there, which is why the busiest plots (work-precision and energy) are split into one panel
+// per integrator. Each such panel draws its series with `lt K` over the others in grey, and
+// must show colour K itself: a coincident series cannot hide it.
 TEST_F(Report, EveryPlotShowsItsSeriesInsideThePlotArea) {
     const std::uint8_t palette[10][3] = {{0x1f, 0x77, 0xb4}, {0xff, 0x7f, 0x0e}, {0x2c, 0xa0, 0x2c}, {0xd6, 0x27, 0x28},
                                          {0x94, 0x67, 0xbd}, {0x8c, 0x56, 0x4b}, {0xe3, 0x77, 0xc2}, {0xbc, 0xbd, 0x22},
                                          {0x17, 0xbe, 0xcf}, {0x00, 0x00, 0x80}};
-    int plots = 0;
+    int plots = 0, split = 0;
     for (const auto& e : fs::directory_iterator(dir_ / "plots")) {
         if (e.path().extension() != ".png") continue;
         const std::string name = e.path().stem().string();
@@ -306,39 +309,63 @@ TEST_F(Report, EveryPlotShowsItsSeriesInsideThePlotArea) {
         int w = 0, h = 0;
         std::string error;
         ASSERT_TRUE(read_png(e.path().string(), rgba, w, h, error)) << name << ": " << error;
+        std::vector<std::array<double, 4>> areas;
         std::ifstream area(dir_ / "plots" / (name + ".area.txt"));
-        double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
-        ASSERT_TRUE(area >> x0 >> x1 >> y0 >> y1) << name << ": no plot area";
-        // Series: the clauses of the plot command that use the palette (no colour of their own).
+        for (std::array<double, 4> a{}; area >> a[0] >> a[1] >> a[2] >> a[3];) areas.push_back(a);
+        // The plot commands of the script, one per panel (a command ends at a line that does not
+        // end in a backslash).
         std::ifstream gp(dir_ / "plots" / (name + ".gp"));
         std::stringstream script;
         script << gp.rdbuf();
         const std::string text = script.str();
-        const std::string plot = text.substr(text.find("\nplot ") + 1);
-        int series = 0;
-        for (std::size_t at = 0; at < plot.size();) {
-            std::size_t end = plot.find(", \\\n", at);
-            if (end == std::string::npos) end = plot.find("\nset print", at);
-            const std::string clause = plot.substr(at, end - at);
-            series += clause.find("lc rgb") == std::string::npos && clause.find("with labels") == std::string::npos;
-            at = end + 4;
-            if (plot.compare(end, 10, "\nset print") == 0) break;
+        std::vector<std::string> commands;
+        for (std::size_t at = text.find("\nplot "); at != std::string::npos; at = text.find("\nplot ", at + 1)) {
+            std::size_t end = at + 1;
+            while ((end = text.find('\n', end)) != std::string::npos && text[end - 1] == '\\') ++end;
+            commands.push_back(text.substr(at + 1, end - at - 1));
         }
-        int shown = 0;
-        for (const auto& c : palette) {
-            int pixels = 0;
-            for (int y = h - static_cast<int>(y1) + 2; y < h - static_cast<int>(y0) - 2; ++y)
-                for (int x = static_cast<int>(x0) + 2; x < static_cast<int>(x1) - 2; ++x) {
-                    const std::uint8_t* p = &rgba[4 * (static_cast<std::size_t>(y) * w + x)];
-                    pixels += std::abs(p[0] - c[0]) + std::abs(p[1] - c[1]) + std::abs(p[2] - c[2]) < 40;
-                }
-            shown += pixels >= 15;
+        ASSERT_GE(areas.size(), 1u) << name << ": no plot area";
+        ASSERT_EQ(areas.size(), commands.size()) << name << ": one plot area per plot command";
+        split += commands.size() > 1;
+        for (std::size_t k = 0; k < commands.size(); ++k) {
+            const auto [x0, x1, y0, y1] = areas[k];
+            auto pixels_of = [&](const std::uint8_t* c) {
+                int pixels = 0;
+                for (int y = h - static_cast<int>(y1) + 2; y < h - static_cast<int>(y0) - 2; ++y)
+                    for (int x = static_cast<int>(x0) + 2; x < static_cast<int>(x1) - 2; ++x) {
+                        const std::uint8_t* p = &rgba[4 * (static_cast<std::size_t>(y) * w + x)];
+                        pixels += std::abs(p[0] - c[0]) + std::abs(p[1] - c[1]) + std::abs(p[2] - c[2]) < 40;
+                    }
+                return pixels;
+            };
+            // Series: the clauses that use the palette (no colour of their own); `lt K` names one.
+            int series = 0, highlighted = 0;
+            const std::string& plot = commands[k];
+            for (std::size_t at = 0; at < plot.size();) {
+                std::size_t end = plot.find(", \\\n", at);
+                if (end == std::string::npos) end = plot.size();
+                const std::string clause = plot.substr(at, end - at);
+                const bool palette_series =
+                    clause.find("lc rgb") == std::string::npos && clause.find("with labels") == std::string::npos;
+                series += palette_series;
+                if (const std::size_t lt = clause.find(" lt "); palette_series && lt != std::string::npos)
+                    highlighted = std::stoi(clause.substr(lt + 4));
+                at = end + 4;
+            }
+            EXPECT_GE(series, 1) << name << " panel " << k;
+            if (highlighted > 0) {
+                EXPECT_GE(pixels_of(palette[(highlighted - 1) % 10]), 15)
+                    << name << " panel " << k << ": its series (lt " << highlighted << ") is not drawn";
+                continue;
+            }
+            int shown = 0;
+            for (const auto& c : palette) shown += pixels_of(c) >= 15;
+            EXPECT_GE(shown, std::min(series, 2)) << name << ": " << series << " series, " << shown << " shown";
         }
-        EXPECT_GE(series, 1) << name;
-        EXPECT_GE(shown, std::min(series, 2)) << name << ": " << series << " series, " << shown << " shown";
         ++plots;
     }
     EXPECT_EQ(plots, 5 * 2 + 1 + 2 + 5 + 2);
+    EXPECT_EQ(split, 5 * 2 + 5) << "work-precision and energy plots: one panel per integrator";
 }
 
 } // namespace

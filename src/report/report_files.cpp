@@ -40,16 +40,40 @@ constexpr const char* kPalette = "set linetype 1 lc rgb '#1f77b4' dt 1 lw 2\n"
                                  "set linetype cycle 10\n";
 
 std::string ReportFolder::plot(const std::string& name, const std::string& script) const {
+    return draw(name, {}, "", {script});
+}
+
+std::string ReportFolder::plot_panels(const std::string& name, const std::string& common, const std::string& title,
+                                      const std::vector<std::string>& panels) const {
+    return draw(name, common, title, panels);
+}
+
+// Columns × rows of a multiplot of n panels: as square as it goes, wider than tall.
+static std::pair<int, int> panel_layout(std::size_t n) {
+    const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+    return {cols, static_cast<int>((n + cols - 1) / cols)};
+}
+
+std::string ReportFolder::draw(const std::string& name, const std::string& common, const std::string& title,
+                               const std::vector<std::string>& panels) const {
     const std::string png = "plots/" + name + ".png", temp = png + ".part";
+    const bool multi = panels.size() > 1;
+    const auto [cols, rows] = panel_layout(panels.size());
     auto script_for = [&](const std::string& output) {
         // Ten series colours, each with its own dash pattern where colours repeat, so that
-        // series on top of each other stay apart. After the plot, the plot area in pixels (x
-        // from the left, y from the bottom) goes to NAME.area.txt: the tests look inside it.
-        return fmt::format("set terminal pngcairo noenhanced size 1000,600 font \",11\"\nset output {}\n"
-                           "set datafile separator \",\"\n{}{}\n"
-                           "set print {}\nprint sprintf(\"%.1f %.1f %.1f %.1f\", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, "
-                           "GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)\nunset print\nunset output\n",
-                           gp_string(output), kPalette, script, gp_string("plots/" + name + ".area.txt"));
+        // series on top of each other stay apart. After each plot (each panel of a multiplot),
+        // its plot area in pixels (x from the left, y from the bottom) goes to a line of
+        // NAME.area.txt: the tests look inside it.
+        std::string s = fmt::format("set terminal pngcairo noenhanced size {},{} font \",{}\"\nset output {}\n"
+                                    "set datafile separator \",\"\n{}set print {}\n{}",
+                                    multi ? 420 * cols : 1000, multi ? 320 * rows + 40 : 600, multi ? 10 : 11,
+                                    gp_string(output), kPalette, gp_string("plots/" + name + ".area.txt"), common);
+        if (multi) s += fmt::format("set multiplot layout {},{} rowsfirst title {}\n", rows, cols, gp_string(title));
+        for (const std::string& panel : panels)
+            s += panel + "\nprint sprintf(\"%.1f %.1f %.1f %.1f\", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, "
+                         "GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)\n";
+        if (multi) s += "unset multiplot\n";
+        return s + "unset print\nunset output\n";
     };
     write("plots/" + name + ".gp", "# Run from the report folder: gnuplot plots/" + name + ".gp\n" + script_for(png));
     // gnuplot writes straight to its output, so it draws a copy of the script aimed at a

@@ -17,8 +17,15 @@ public:
     /// plots/name.gp from `script` (without terminal and output lines, which this adds), run in
     /// dir; plots/name.png appears only once gnuplot succeeded. Returns "plots/name.png".
     std::string plot(const std::string& name, const std::string& script) const;
+    /// The same as a multiplot: `common` (settings shared by every panel), then one panel per
+    /// script (each sets its own title and ends in a `plot`), under `title`, in a grid as
+    /// square as it goes. NAME.area.txt holds one line per panel.
+    std::string plot_panels(const std::string& name, const std::string& common, const std::string& title,
+                            const std::vector<std::string>& panels) const;
 
 private:
+    std::string draw(const std::string& name, const std::string& common, const std::string& title,
+                     const std::vector<std::string>& panels) const;
     std::string dir_;
 };
 

@@ -49,6 +49,35 @@ inline std::string join_plot(const std::vector<std::string>& clauses) {
     return s + "\n";
 }
 
+/// One series of a plot: the rows of `file` whose column `col` equals `value`, drawn `using`
+/// with `style`, named `title`.
+struct Series {
+    std::string file;
+    int col;
+    std::string value, using_xy, style, title;
+};
+
+/// Small multiples for plots whose series coincide (methods with equal errors hide each other
+/// on one plot): one panel per series, drawn in its palette colour (linetype k + 1, solid) over
+/// all the others in light grey, then `markers[k]` (clauses with colours of their own, if
+/// given) on top. Each panel is titled with its series' title.
+inline std::vector<std::string> highlight_panels(const std::vector<Series>& all,
+                                                 const std::vector<std::vector<std::string>>& markers = {}) {
+    std::vector<std::string> panels;
+    for (std::size_t k = 0; k < all.size(); ++k) {
+        std::vector<std::string> clauses;
+        for (std::size_t o = 0; o < all.size(); ++o)
+            if (o != k)
+                clauses.push_back(series(all[o].file, all[o].col, all[o].value, all[o].using_xy,
+                                         all[o].style + " lc rgb '#c8c8c8' dt 1 lw 1", ""));
+        clauses.push_back(series(all[k].file, all[k].col, all[k].value, all[k].using_xy,
+                                 fmt::format("{} lt {} dt 1 lw 2", all[k].style, k % 10 + 1), ""));
+        if (k < markers.size()) clauses.insert(clauses.end(), markers[k].begin(), markers[k].end());
+        panels.push_back("set title " + gp_string(all[k].title) + "\n" + join_plot(clauses));
+    }
+    return panels;
+}
+
 inline const WorkPrecisionRow* row_at(const std::vector<WorkPrecisionRow>& rows, const std::string& label, double h) {
     for (const auto& r : rows)
         if (r.integrator == label && r.h == h) return &r;

@@ -18,7 +18,7 @@ std::string body(const ReportFolder& out, const std::vector<ProblemResults>& all
     for (const ProblemResults& pr : all) {
         const ReferenceProblem& p = pr.problem;
         std::string csv = "problem,integrator,h,step,t,energy_error,status\n";
-        std::vector<std::string> clauses;
+        std::vector<Series> clauses;
         const std::string file = "energy_" + p.name + ".csv";
         for (const IntegratorChoice& c : pr.suit.run) {
             const EnergyRun e = long_energy_run(p, c, p.scene.h, plan.long_steps, plan.energy_samples);
@@ -33,17 +33,18 @@ std::string body(const ReportFolder& out, const std::vector<ProblemResults>& all
                                    e.steps_done, run_status_name(e.status), csv_number(last), csv_number(worst));
             md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.name, e.h, c.label, run_status_name(e.status),
                               e.steps_done, md_number(last), md_number(worst));
-            clauses.push_back(series(file, 2, c.label, "$5 : NaN):6", "lines", c.label));
+            clauses.push_back({file, 2, c.label, "$5 : NaN):6", "lines", c.label});
         }
         out.write(file, csv);
-        const std::string png = out.plot(
+        // One panel per integrator, the others in grey: equal energy errors hide each other.
+        const std::string png = out.plot_panels(
             "energy_" + p.name,
-            fmt::format("set logscale xy\nset format x \"1e%T\"\nset format y \"1e%T\"\nset key outside "
-                        "right top\nset grid\nset title {}\nset xlabel \"t (s)\"\nset ylabel \"|E - E_exact| / E_0 "
-                        "(max since the previous sample)\"\n",
-                        gp_string(fmt::format("{}: energy error over {} steps of h = {} s", p.name, plan.long_steps,
-                                              p.scene.h))) +
-                join_plot(clauses));
+            "set logscale xy\nset format x \"1e%T\"\nset format y \"1e%T\"\nunset key\nset grid\n"
+            "set xlabel \"t (s)\"\nset ylabel \"|E - E_exact| / E_0\"\n",
+            fmt::format("{}: energy error over {} steps of h = {} s (max since the previous sample), one panel per "
+                        "integrator (the others in grey)",
+                        p.name, plan.long_steps, p.scene.h),
+            highlight_panels(clauses));
         plots += fmt::format("![energy error, {}]({})\n", p.name, png);
         if (progress) *progress << "report: energy run " << p.name << "\n";
     }

@@ -38,28 +38,36 @@ std::string problem_section(const ReportFolder& out, ProblemResults& pr, const P
     const std::string csv = "wp_" + p.name + ".csv";
     out.write(csv, work_precision_csv(pr.rows));
 
-    std::vector<std::string> by_h, by_time;
+    // One panel per integrator (the others in grey behind it): methods with equal errors, such
+    // as the Verlet family on a spring, would otherwise hide each other.
+    std::vector<Series> by_h, by_time;
     for (const IntegratorChoice& c : pr.suit.run) {
-        by_h.push_back(series(csv, 2, c.label, "$3 : NaN):8", "linespoints", fit_label(c, pr.fits[c.label])));
-        by_time.push_back(series(csv, 2, c.label, "$11 : NaN):8", "linespoints", c.label));
+        by_h.push_back({csv, 2, c.label, "$3 : NaN):8", "linespoints", fit_label(c, pr.fits[c.label])});
+        by_time.push_back({csv, 2, c.label, "$11 : NaN):8", "linespoints", c.label});
     }
-    by_h.push_back(series(csv, 6, "unstable", "$3 : NaN):8", "points pt 6 ps 2 lc rgb 'black'", "unstable (ρ > 1)"));
-    by_h.push_back(
-        series(csv, 6, "diverged", "$3 : NaN):(1e3)", "points pt 2 ps 2 lc rgb 'red'", "diverged (drawn at 1e3)"));
-    const std::string common = "set logscale xy\nset format x \"1e%T\"\nset format y \"1e%T\"\n"
-                               "set key outside right top\nset grid\n";
-    const std::string h_png = out.plot(
-        "wp_h_" + p.name, common +
-                              fmt::format("set title {}\nset xlabel \"h (s)\"\nset ylabel \"max error ({})\"\n",
-                                          gp_string(p.name + ": max error over the run against h"), unit_of(p)) +
-                              join_plot(by_h));
-    const std::string t_png =
-        out.plot("wp_time_" + p.name,
-                 common +
-                     fmt::format("set title {}\nset xlabel \"wall time of the run (s, minimum of {} repeats)\"\n"
-                                 "set ylabel \"max error ({})\"\n",
-                                 gp_string(p.name + ": work-precision"), plan.repeats, unit_of(p)) +
-                     join_plot(by_time));
+    // Each panel marks its own integrator's unstable and diverged rows.
+    std::vector<std::vector<std::string>> markers;
+    for (const IntegratorChoice& c : pr.suit.run) {
+        auto marker = [&](const char* status, const char* y, const char* style) {
+            return fmt::format("{} every ::1 using (strcol(2) eq {} && strcol(6) eq \"{}\" ? $3 : NaN):{} with {} "
+                               "notitle",
+                               gp_string(csv), gp_string(c.label), status, y, style);
+        };
+        markers.push_back({marker("unstable", "8", "points pt 6 ps 1.5 lc rgb 'black'"),
+                           marker("diverged", "(1e3)", "points pt 2 ps 1.5 lc rgb 'red'")});
+    }
+    const std::string common = "set logscale xy\nset format x \"1e%T\"\nset format y \"1e%T\"\nunset key\nset grid\n";
+    const std::string h_png = out.plot_panels(
+        "wp_h_" + p.name,
+        common + fmt::format("set xlabel \"h (s)\"\nset ylabel \"max error ({})\"\n", unit_of(p)),
+        p.name + ": max error over the run against h, one panel per integrator (the others in grey); "
+                 "black circles: unstable (ρ > 1), red crosses: diverged (drawn at 1e3)",
+        highlight_panels(by_h, markers));
+    const std::string t_png = out.plot_panels(
+        "wp_time_" + p.name,
+        common + fmt::format("set xlabel \"wall time (s, min of {} repeats)\"\nset ylabel \"max error ({})\"\n",
+                             plan.repeats, unit_of(p)),
+        p.name + ": work-precision, one panel per integrator (the others in grey)", highlight_panels(by_time));
 
     std::string md = fmt::format("### {}\n\n`scenes/{}.toml`, {} s; truth: {}. Errors in {}, ", p.name, p.name,
                                  p.scene.duration, p.description(), unit_of(p));
