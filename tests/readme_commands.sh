@@ -6,7 +6,6 @@ set -euo pipefail
 readme="$1"; exe="$2"; repo="$(dirname "$readme")"
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
 ln -s "$repo/scenes" "$work/scenes"; ln -s "$repo/tests" "$work/tests"; mkdir -p "$work/out"
-mkdir -p "$work/examples"; cp -r "$repo/examples/golden_test" "$work/examples/golden_test" # golden check writes beside it on a failure
 # The README's scene files (a ```toml block whose first line is "# out/NAME.toml") are written
 # where the commands after them read them: "Your first scene" is run as a reader runs it.
 awk '/^```toml$/ { intoml = 1; file = ""; next } intoml && /^```$/ { intoml = 0; next }
@@ -22,4 +21,12 @@ while IFS= read -r line; do
 done < <(awk '/^```/ { insh = ($0 == "```sh"); next } insh && /^build\/release\/verletbox / { print }' "$readme")
 (( count >= 4 )) || { echo "found only $count README commands"; exit 1; }
 grep -q '^0.3,0,0,1.2,0,2$' "$work/out/exercise3.csv"   # the README's exercise 3 output
+# "Your first scene": the video holds every frame the run wrote (ffprobe decodes it), and the
+# golden test passed against the reference its `golden update` wrote.
+if command -v ffprobe >/dev/null; then
+  frames=$(ls "$work/out/first_frames" | wc -l)
+  decoded=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$work/out/first.mp4")
+  [[ "$decoded" == "$frames" ]] || { echo "out/first.mp4: $decoded frames, out/first_frames: $frames"; exit 1; }
+fi
+grep -q 'failures="0"' "$work/out/golden.xml"
 echo "readme: $count commands ran"

@@ -205,17 +205,28 @@ TEST_F(Cli, InterruptLeavesOnlyCompleteFrames) {
     }
 }
 
+// Without ffmpeg on PATH, --video is refused before the run (exit 2) and no video appears.
 TEST_F(Cli, VideoNeedsFfmpeg) {
-    const Result r =
-        run("run " + vbx::test::scene_path("drop.toml") + " -q --duration 0.2 --video " + (dir_ / "v.mp4").string());
-    if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
-        EXPECT_EQ(r.code, 2);
-        EXPECT_NE(r.out.find("--video needs ffmpeg"), std::string::npos) << r.out;
-        EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
-    } else {
-        EXPECT_EQ(r.code, 0) << r.out;
-        EXPECT_GT(fs::file_size(dir_ / "v.mp4"), 100u);
-    }
+    const Result r = run_with_env("PATH=/nonexistent", "run " + vbx::test::scene_path("drop.toml") +
+                                                           " -q --duration 0.2 --video " + (dir_ / "v.mp4").string());
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("--video needs ffmpeg"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+}
+
+// With the real ffmpeg (tools/install-deps.sh installs it), the video holds every frame the
+// run writes: 0.2 s at 60 fps is frames 0–12, 13 frames of the scene's render size at 60 fps,
+// as ffprobe decodes them.
+TEST_F(Cli, VideoHoldsEveryFrame) {
+    if (std::system("command -v ffprobe >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not installed";
+    const fs::path video = dir_ / "v.mp4";
+    const Result r = run("run " + vbx::test::scene_path("drop.toml") + " -q --duration 0.2 --video " + video.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    const Result probe = run_command("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                                     "stream=nb_read_frames,width,height,r_frame_rate -of csv=p=0 " +
+                                     video.string());
+    ASSERT_EQ(probe.code, 0) << probe.out;
+    EXPECT_EQ(probe.out, "800,800,60/1,13\n"); // drop.toml has no [render]: the default 800 × 800
 }
 
 // compare prints the table and writes side-by-side frames three panels wide; a scene Box2D

@@ -15,6 +15,7 @@ packages=(
   zlib1g-dev                         # the PNG encoder's deflate
   libbox2d-dev                       # the Box2D 2.4.1 reference
   gnuplot-nox                        # the plots of `verletbox report`
+  ffmpeg                             # `run --video` (H.264); its tests decode with ffprobe
   pybind11-dev python3-dev           # the Python module
   python3-numpy python3-pytest       # its arrays and its tests
   clang libclang-rt-14-dev           # libFuzzer harnesses (tools/fuzz.sh)
