@@ -1,22 +1,115 @@
 # Run from the report folder: gnuplot plots/energy_damped_spring.gp
-set terminal pngcairo noenhanced size 1000,600 font ",11"
+set terminal pngcairo noenhanced size 1260,1000 font ",10"
 set output "plots/energy_damped_spring.png"
 set datafile separator ","
+set linetype 1 lc rgb '#1f77b4' dt 1 lw 2
+set linetype 2 lc rgb '#ff7f0e' dt 2 lw 2
+set linetype 3 lc rgb '#2ca02c' dt 3 lw 2
+set linetype 4 lc rgb '#d62728' dt 4 lw 2
+set linetype 5 lc rgb '#9467bd' dt 5 lw 2
+set linetype 6 lc rgb '#8c564b' dt 1 lw 2
+set linetype 7 lc rgb '#e377c2' dt 2 lw 2
+set linetype 8 lc rgb '#bcbd22' dt 3 lw 2
+set linetype 9 lc rgb '#17becf' dt 4 lw 2
+set linetype 10 lc rgb '#000080' dt 5 lw 2
+set linetype cycle 10
+set print "plots/energy_damped_spring.area.txt"
 set logscale xy
 set format x "1e%T"
 set format y "1e%T"
-set key outside right top
+unset key
 set grid
-set title "damped_spring: energy error over 1000000 steps of h = 0.01 s"
 set xlabel "t (s)"
-set ylabel "|E - E_exact| / E_0 (max since the previous sample)"
-plot "energy_damped_spring.csv" every ::1 using (strcol(2) eq "euler" ? $5 : NaN):6 with lines title "euler", \
-     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-backward" ? $5 : NaN):6 with lines title "verlet-backward", \
-     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc" ? $5 : NaN):6 with lines title "verlet-pc", \
-     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc-slides-start" ? $5 : NaN):6 with lines title "verlet-pc-slides-start", \
-     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-viscous" ? $5 : NaN):6 with lines title "verlet-viscous", \
-     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "staggered" ? $5 : NaN):6 with lines title "staggered", \
-     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "rk4" ? $5 : NaN):6 with lines title "rk4", \
-     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $5 : NaN):6 with lines title "velocity-verlet"
+set ylabel "|E - E_exact| / E_0"
+set multiplot layout 3,3 rowsfirst title "damped_spring: energy error over 1000000 steps of h = 0.01 s (max since the previous sample), one panel per integrator (the others in grey)"
+set title "euler"
+plot "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-backward" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc-slides-start" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-viscous" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "staggered" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "rk4" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "euler" ? $5 : NaN):6 with lines lt 1 dt 1 lw 2 notitle
 
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "verlet-backward"
+plot "energy_damped_spring.csv" every ::1 using (strcol(2) eq "euler" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc-slides-start" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-viscous" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "staggered" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "rk4" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-backward" ? $5 : NaN):6 with lines lt 2 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "verlet-pc"
+plot "energy_damped_spring.csv" every ::1 using (strcol(2) eq "euler" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-backward" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc-slides-start" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-viscous" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "staggered" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "rk4" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc" ? $5 : NaN):6 with lines lt 3 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "verlet-pc-slides-start"
+plot "energy_damped_spring.csv" every ::1 using (strcol(2) eq "euler" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-backward" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-viscous" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "staggered" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "rk4" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc-slides-start" ? $5 : NaN):6 with lines lt 4 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "verlet-viscous"
+plot "energy_damped_spring.csv" every ::1 using (strcol(2) eq "euler" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-backward" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc-slides-start" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "staggered" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "rk4" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-viscous" ? $5 : NaN):6 with lines lt 5 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "staggered"
+plot "energy_damped_spring.csv" every ::1 using (strcol(2) eq "euler" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-backward" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc-slides-start" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-viscous" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "rk4" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "staggered" ? $5 : NaN):6 with lines lt 6 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "rk4"
+plot "energy_damped_spring.csv" every ::1 using (strcol(2) eq "euler" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-backward" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc-slides-start" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-viscous" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "staggered" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "rk4" ? $5 : NaN):6 with lines lt 7 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "velocity-verlet"
+plot "energy_damped_spring.csv" every ::1 using (strcol(2) eq "euler" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-backward" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-pc-slides-start" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "verlet-viscous" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "staggered" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "rk4" ? $5 : NaN):6 with lines lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "energy_damped_spring.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $5 : NaN):6 with lines lt 8 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+unset multiplot
+unset print
 unset output

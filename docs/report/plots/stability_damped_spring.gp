@@ -2,6 +2,18 @@
 set terminal pngcairo noenhanced size 1000,600 font ",11"
 set output "plots/stability_damped_spring.png"
 set datafile separator ","
+set linetype 1 lc rgb '#1f77b4' dt 1 lw 2
+set linetype 2 lc rgb '#ff7f0e' dt 2 lw 2
+set linetype 3 lc rgb '#2ca02c' dt 3 lw 2
+set linetype 4 lc rgb '#d62728' dt 4 lw 2
+set linetype 5 lc rgb '#9467bd' dt 5 lw 2
+set linetype 6 lc rgb '#8c564b' dt 1 lw 2
+set linetype 7 lc rgb '#e377c2' dt 2 lw 2
+set linetype 8 lc rgb '#bcbd22' dt 3 lw 2
+set linetype 9 lc rgb '#17becf' dt 4 lw 2
+set linetype 10 lc rgb '#000080' dt 5 lw 2
+set linetype cycle 10
+set print "plots/stability_damped_spring.area.txt"
 set yrange [0.4:1.6]
 set xrange [0:4]
 set key outside right top
@@ -18,4 +30,6 @@ plot "stability_curve.csv" every ::1 using ((strcol(1) eq "damped_spring" && str
      "stability_curve.csv" every ::1 using ((strcol(1) eq "damped_spring" && strcol(3) eq "velocity-verlet") ? $4 : NaN):5 with lines lw 2 title "velocity-verlet", \
      1 with lines dt 2 lc rgb 'black' title 'ρ = 1'
 
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+unset print
 unset output

@@ -2,6 +2,18 @@
 set terminal pngcairo noenhanced size 1000,600 font ",11"
 set output "plots/verlet_start.png"
 set datafile separator ","
+set linetype 1 lc rgb '#1f77b4' dt 1 lw 2
+set linetype 2 lc rgb '#ff7f0e' dt 2 lw 2
+set linetype 3 lc rgb '#2ca02c' dt 3 lw 2
+set linetype 4 lc rgb '#d62728' dt 4 lw 2
+set linetype 5 lc rgb '#9467bd' dt 5 lw 2
+set linetype 6 lc rgb '#8c564b' dt 1 lw 2
+set linetype 7 lc rgb '#e377c2' dt 2 lw 2
+set linetype 8 lc rgb '#bcbd22' dt 3 lw 2
+set linetype 9 lc rgb '#17becf' dt 4 lw 2
+set linetype 10 lc rgb '#000080' dt 5 lw 2
+set linetype cycle 10
+set print "plots/verlet_start.area.txt"
 set logscale xy
 set format x "1e%T"
 set format y "1e%T"
@@ -21,4 +33,6 @@ plot "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet" ? $3 : NaN):($8/
      "wp_pendulum_170.csv" every ::1 using (strcol(2) eq "verlet" ? $3 : NaN):($8/2.9670597283903604) with linespoints title "pendulum_170: verlet", \
      "wp_pendulum_170.csv" every ::1 using (strcol(2) eq "verlet-slides-start" ? $3 : NaN):($8/2.9670597283903604) with linespoints dt 2 title "pendulum_170: verlet-slides-start"
 
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+unset print
 unset output

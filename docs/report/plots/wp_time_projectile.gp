@@ -1,21 +1,97 @@
 # Run from the report folder: gnuplot plots/wp_time_projectile.gp
-set terminal pngcairo noenhanced size 1000,600 font ",11"
+set terminal pngcairo noenhanced size 1260,1000 font ",10"
 set output "plots/wp_time_projectile.png"
 set datafile separator ","
+set linetype 1 lc rgb '#1f77b4' dt 1 lw 2
+set linetype 2 lc rgb '#ff7f0e' dt 2 lw 2
+set linetype 3 lc rgb '#2ca02c' dt 3 lw 2
+set linetype 4 lc rgb '#d62728' dt 4 lw 2
+set linetype 5 lc rgb '#9467bd' dt 5 lw 2
+set linetype 6 lc rgb '#8c564b' dt 1 lw 2
+set linetype 7 lc rgb '#e377c2' dt 2 lw 2
+set linetype 8 lc rgb '#bcbd22' dt 3 lw 2
+set linetype 9 lc rgb '#17becf' dt 4 lw 2
+set linetype 10 lc rgb '#000080' dt 5 lw 2
+set linetype cycle 10
+set print "plots/wp_time_projectile.area.txt"
 set logscale xy
 set format x "1e%T"
 set format y "1e%T"
-set key outside right top
+unset key
 set grid
-set title "projectile: work-precision"
-set xlabel "wall time of the run (s, minimum of 5 repeats)"
+set xlabel "wall time (s, min of 5 repeats)"
 set ylabel "max error (m)"
-plot "wp_projectile.csv" every ::1 using (strcol(2) eq "euler" ? $11 : NaN):8 with linespoints title "euler", \
-     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet" ? $11 : NaN):8 with linespoints title "verlet", \
-     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet-slides-start" ? $11 : NaN):8 with linespoints title "verlet-slides-start", \
-     "wp_projectile.csv" every ::1 using (strcol(2) eq "leapfrog" ? $11 : NaN):8 with linespoints title "leapfrog", \
-     "wp_projectile.csv" every ::1 using (strcol(2) eq "staggered" ? $11 : NaN):8 with linespoints title "staggered", \
-     "wp_projectile.csv" every ::1 using (strcol(2) eq "rk4" ? $11 : NaN):8 with linespoints title "rk4", \
-     "wp_projectile.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $11 : NaN):8 with linespoints title "velocity-verlet"
+set multiplot layout 3,3 rowsfirst title "projectile: work-precision, one panel per integrator (the others in grey)"
+set title "euler"
+plot "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet-slides-start" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "leapfrog" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "staggered" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "rk4" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "euler" ? $11 : NaN):8 with linespoints lt 1 dt 1 lw 2 notitle
 
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "verlet"
+plot "wp_projectile.csv" every ::1 using (strcol(2) eq "euler" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet-slides-start" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "leapfrog" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "staggered" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "rk4" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet" ? $11 : NaN):8 with linespoints lt 2 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "verlet-slides-start"
+plot "wp_projectile.csv" every ::1 using (strcol(2) eq "euler" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "leapfrog" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "staggered" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "rk4" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet-slides-start" ? $11 : NaN):8 with linespoints lt 3 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "leapfrog"
+plot "wp_projectile.csv" every ::1 using (strcol(2) eq "euler" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet-slides-start" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "staggered" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "rk4" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "leapfrog" ? $11 : NaN):8 with linespoints lt 4 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "staggered"
+plot "wp_projectile.csv" every ::1 using (strcol(2) eq "euler" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet-slides-start" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "leapfrog" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "rk4" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "staggered" ? $11 : NaN):8 with linespoints lt 5 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "rk4"
+plot "wp_projectile.csv" every ::1 using (strcol(2) eq "euler" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet-slides-start" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "leapfrog" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "staggered" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "rk4" ? $11 : NaN):8 with linespoints lt 6 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+set title "velocity-verlet"
+plot "wp_projectile.csv" every ::1 using (strcol(2) eq "euler" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "verlet-slides-start" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "leapfrog" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "staggered" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "rk4" ? $11 : NaN):8 with linespoints lc rgb '#c8c8c8' dt 1 lw 1 notitle, \
+     "wp_projectile.csv" every ::1 using (strcol(2) eq "velocity-verlet" ? $11 : NaN):8 with linespoints lt 7 dt 1 lw 2 notitle
+
+print sprintf("%.1f %.1f %.1f %.1f", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX)
+unset multiplot
+unset print
 unset output
