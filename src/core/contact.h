@@ -20,10 +20,11 @@
 namespace vbx {
 
 /// One circle's velocity in the pass, in the bodies' (grid) order: v, being solved, and ṽ, the
-/// velocity before the position passes. 32 bytes.
-struct Motion {
+/// velocity before the position passes. 32 bytes, aligned like Body.
+struct alignas(32) Motion {
     double vx, vy, ax, ay;
 };
+static_assert(sizeof(Motion) == 32 && alignof(Motion) == 32);
 
 /// Restitution e (0–1) and friction μ of one circle.
 struct Material {

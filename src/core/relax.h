@@ -18,11 +18,12 @@
 namespace vbx {
 
 /// One circle as the passes see it: centre, radius, share weight w (1 or 1/m; 0 for static
-/// circles). 32 bytes, so two records fill a 64-byte line; the vector is not aligned to 64, so a
-/// record may straddle two lines (aligning it is left to the throughput work).
-struct Body {
+/// circles). 32 bytes aligned to 32 (std::vector allocates it aligned), so two records fill a
+/// 64-byte line and none straddles two.
+struct alignas(32) Body {
     double x, y, r, w;
 };
+static_assert(sizeof(Body) == 32 && alignof(Body) == 32);
 
 /// Circles in grid order, with their particle ids (for the coincident-centre direction).
 struct RelaxBodies {
