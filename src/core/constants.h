@@ -14,12 +14,6 @@ namespace vbx {
 /// that is really apart is not stopped early by more than that.
 inline constexpr double kContactTolerance = 1e-3;
 
-/// The last Gauss–Seidel pass of a step records the pairs within (r₁ + r₂)(1 + kContactMargin)
-/// as it visits them; the velocity pass then looks only at those (any of them in contact after
-/// the pass, in the same order as a search of the grid would find them). A pair further apart
-/// when visited would have to close a quarter of its radii in the rest of one pass to touch.
-inline constexpr double kContactMargin = 0.25;
-
 /// Passes spent at t = 0 pushing circles that were placed overlapping apart without giving them
 /// speed (positions and previous positions move together). A scene that still overlaps after
 /// these is denser than its window allows (`check` says so); its run goes on from there.

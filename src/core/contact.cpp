@@ -138,19 +138,12 @@ void pairs_in_row(const UniformGrid& g, const RelaxBodies& b, std::vector<Motion
 }
 
 template <bool kMaterial>
-void pass(const UniformGrid& g, const NearPairs* near, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
-          ThreadPool& pool) {
+void pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, ThreadPool& pool) {
     if (b.walls) walls<kMaterial>(b, m, p, pool);
     for (int parity = 0; parity < 2; ++parity) {
         const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
         pool.run(blocks.size() / 2, [&](std::size_t t) {
-            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) {
-                if (!near) {
-                    pairs_in_row<kMaterial>(g, b, m, p, y);
-                    continue;
-                }
-                for (const auto& [i, j] : (*near)[static_cast<std::size_t>(y)]) contact_pair<kMaterial>(b, m, p, i, j);
-            }
+            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) pairs_in_row<kMaterial>(g, b, m, p, y);
         });
     }
     // Again after the pairs (normal only): a pair's push can send a circle back against a wall.
@@ -162,17 +155,9 @@ void pass(const UniformGrid& g, const NearPairs* near, RelaxBodies& b, std::vect
 void velocity_pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
                    ThreadPool& pool) {
     if (p.material)
-        pass<true>(g, nullptr, b, m, p, pool);
+        pass<true>(g, b, m, p, pool);
     else
-        pass<false>(g, nullptr, b, m, p, pool);
-}
-
-void velocity_pass(const UniformGrid& g, const NearPairs& near, RelaxBodies& b, std::vector<Motion>& m,
-                   const ContactParams& p, ThreadPool& pool) {
-    if (p.material)
-        pass<true>(g, &near, b, m, p, pool);
-    else
-        pass<false>(g, &near, b, m, p, pool);
+        pass<false>(g, b, m, p, pool);
 }
 
 void velocity_pass_all_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, bool circles) {

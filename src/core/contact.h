@@ -45,11 +45,6 @@ struct ContactParams {
 void velocity_pass(const UniformGrid& grid, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
                    ThreadPool& pool);
 
-/// The same over the near pairs the last Gauss–Seidel pass recorded (relax_pass), row by row
-/// in the same order: the same contacts, without searching the grid again.
-void velocity_pass(const UniformGrid& grid, const NearPairs& near, RelaxBodies& b, std::vector<Motion>& m,
-                   const ContactParams& p, ThreadPool& pool);
-
 /// The same over all pairs i < j in index order (the all-pairs broad phase); with `circles`
 /// false, the walls only.
 void velocity_pass_all_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, bool circles);

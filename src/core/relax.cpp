@@ -137,22 +137,16 @@ void jacobi_rows(const UniformGrid& g, RelaxBodies& b, int row0, int row1) {
 // Both circles of a pair move at once, so the next pair sees where they went: in a dense
 // pile that settles far better than summing a circle's corrections first (measured on
 // pile_5k: 89 J of residual kinetic energy at 10 s against 5100 J).
-template <bool kRecord>
-void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy,
-                      std::vector<std::pair<std::uint32_t, std::uint32_t>>* near) {
+void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy) {
     const auto start = g.cell_start();
     const int nx = g.nx(), ny = g.ny();
     auto visit = [&](std::size_t i, std::size_t j) {
         Body& p = b.body[i];
         Body& q = b.body[j];
-        const double ex = q.x - p.x, ey = q.y - p.y, reach = p.r + q.r, e2 = ex * ex + ey * ey;
-        if constexpr (kRecord) {
-            constexpr double kNear = (1.0 + kContactMargin) * (1.0 + kContactMargin);
-            if (e2 < reach * reach * kNear) near->emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
-        }
+        const double ex = q.x - p.x, ey = q.y - p.y, reach = p.r + q.r;
         // A miss leaves the chain of dependent pairs (the mask below would keep it in it);
         // measured 40 against 65 ns per circle per pass on a settled pile.
-        if (!(e2 < reach * reach)) return;
+        if (!(ex * ex + ey * ey < reach * reach)) return;
         double dx, dy, f;
         if (!masked_factor(p, q, dx, dy, f)) { // coincident centres: the exact, rare path
             push_pair(b, i, j);
@@ -185,7 +179,7 @@ void coincident_direction(std::uint32_t lo, std::uint32_t hi, double& ux, double
     uy = std::sin(angle);
 }
 
-void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool& pool, NearPairs* near) {
+void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool& pool) {
     if (mode == RelaxMode::jacobi) {
         const std::vector<int> blocks = row_blocks(g, 0, 1, pool);
         b.dx.resize(b.size());
@@ -202,19 +196,10 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
         return;
     }
     // Even rows, then odd rows: rows of one parity touch disjoint row pairs (y, y+1).
-    if (near) near->resize(static_cast<std::size_t>(g.ny()));
     for (int parity = 0; parity < 2; ++parity) {
         const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
         pool.run(blocks.size() / 2, [&](std::size_t t) {
-            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) {
-                if (near) {
-                    auto& row = (*near)[static_cast<std::size_t>(y)];
-                    row.clear();
-                    gauss_seidel_row<true>(g, b, y, &row);
-                } else {
-                    gauss_seidel_row<false>(g, b, y, nullptr);
-                }
-            }
+            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) gauss_seidel_row(g, b, y);
         });
     }
 }

@@ -40,8 +40,7 @@ struct RelaxBodies {
 /// for the pair (lo, hi) of ids, pointing from lo to hi. Never NaN, the same on every run.
 void coincident_direction(std::uint32_t lo, std::uint32_t hi, double& ux, double& uy);
 
-/// One relaxation pass over the pairs the grid finds (bodies in the grid's order); a
-/// Gauss–Seidel pass with `near` set also records the near pairs (see NearPairs).
+/// One relaxation pass over the pairs the grid finds (bodies in the grid's order).
 /// Deterministic for any thread count: Jacobi sums each circle's corrections in a fixed
 /// neighbour order; Gauss–Seidel runs even grid rows, then odd rows, each row in cell order,
 /// and rows of one parity share no circle.
@@ -50,13 +49,7 @@ void coincident_direction(std::uint32_t lo, std::uint32_t hi, double& ux, double
 /// against it takes none of the correction that points into it (without this, a heavy circle
 /// on a light one on the floor sinks into it: the light one takes 1000/1001 of each push and
 /// the clamp moves it back). Jacobi, the slides' method, clamps only after the pass.
-/// The pairs a Gauss–Seidel pass found within (r₁ + r₂)(1 + kContactMargin) when it visited
-/// them, per grid row, in its visiting order: the contacts the velocity pass looks at after it,
-/// without searching the grid again.
-using NearPairs = std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>>;
-
-void relax_pass(RelaxMode mode, const UniformGrid& grid, RelaxBodies& b, ThreadPool& pool,
-                NearPairs* near = nullptr);
+void relax_pass(RelaxMode mode, const UniformGrid& grid, RelaxBodies& b, ThreadPool& pool);
 
 /// The O(N²) oracle: the same pass over all pairs i < j in index order.
 void relax_pass_all_pairs(RelaxMode mode, RelaxBodies& b);

@@ -143,9 +143,7 @@ void Solver::resolve_collisions() {
     const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
     if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
     gather(grid ? grid_.order().data() : nullptr);
-    record_near_ = grid && c.mode == RelaxMode::gauss_seidel && c.response == ContactResponse::velocity;
     relax_and_clamp(c.passes);
-    record_near_ = false;
     if (c.response == ContactResponse::positions) {
         scatter();
         return;
@@ -159,10 +157,8 @@ void Solver::relax_and_clamp(int passes) {
     const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
     for (int pass = 0; pass < passes; ++pass) {
         if (c.circles) {
-            // The last Gauss–Seidel pass before the velocity pass records the near pairs.
-            const bool record = record_near_ && pass + 1 == passes;
             if (grid)
-                relax_pass(c.mode, grid_, bodies_, *pool_, record ? &near_ : nullptr);
+                relax_pass(c.mode, grid_, bodies_, *pool_);
             else
                 relax_pass_all_pairs(c.mode, bodies_);
         }
@@ -193,9 +189,7 @@ void Solver::solve_contact_velocities() {
             if (contact_.material) material_k_[k] = material_[i];
         }
     });
-    if (collisions_->circles && collisions_->broad_phase == BroadPhase::grid && collisions_->mode == RelaxMode::gauss_seidel)
-        velocity_pass(grid_, near_, bodies_, motion_, contact_, *pool_);
-    else if (collisions_->circles && collisions_->broad_phase == BroadPhase::grid)
+    if (collisions_->circles && collisions_->broad_phase == BroadPhase::grid)
         velocity_pass(grid_, bodies_, motion_, contact_, *pool_);
     else
         velocity_pass_all_pairs(bodies_, motion_, contact_, collisions_->circles);

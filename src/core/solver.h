@@ -88,8 +88,6 @@ private:
     std::vector<Material> material_;   // per particle id; empty when every e and μ is 0
     std::vector<Material> material_k_; // material_ in grid order, for the pass
     ContactParams contact_;
-    NearPairs near_;           // the near pairs of the last Gauss–Seidel pass, for the velocity pass
-    bool record_near_ = false; // set while resolve_collisions' passes should record them
 };
 
 } // namespace vbx
