@@ -58,8 +58,7 @@ std::string problem_section(const ReportFolder& out, ProblemResults& pr, const P
     }
     const std::string common = "set logscale xy\nset format x \"1e%T\"\nset format y \"1e%T\"\nunset key\nset grid\n";
     const std::string h_png = out.plot_panels(
-        "wp_h_" + p.name,
-        common + fmt::format("set xlabel \"h (s)\"\nset ylabel \"max error ({})\"\n", unit_of(p)),
+        "wp_h_" + p.name, common + fmt::format("set xlabel \"h (s)\"\nset ylabel \"max error ({})\"\n", unit_of(p)),
         p.name + ": max error over the run against h, one panel per integrator (the others in grey); "
                  "black circles: unstable (ρ > 1), red crosses: diverged (drawn at 1e3)",
         highlight_panels(by_h, markers));
