@@ -37,7 +37,7 @@ using Clock = std::chrono::steady_clock;
 
 // The last second's frames: their mean kinetic energy per circle.
 struct SettledEnergy {
-    int first_frame, frames, seen = 0;
+    int first_frame, seen = 0;
     double sum = 0.0;
     void add(int frame, double ke, std::size_t n) {
         if (frame < first_frame) return;
@@ -55,7 +55,7 @@ int last_second_start(const vbx::Scene& s, int frames) {
 // Only the stepping is timed; the energy is read outside the timed part.
 Row run_verletbox(const vbx::Scene& s, int frames, unsigned threads) {
     vbx::World w(s, threads);
-    SettledEnergy e{last_second_start(s, frames), frames};
+    SettledEnergy e{last_second_start(s, frames)};
     Clock::duration stepping{};
     for (int f = 1; f <= frames; ++f) {
         const auto t0 = Clock::now();
@@ -123,7 +123,7 @@ Row run_box2d_v3(const vbx::Scene& s, int frames, int threads, int substeps) {
         }
         return e;
     };
-    SettledEnergy e{last_second_start(s, frames), frames};
+    SettledEnergy e{last_second_start(s, frames)};
     Clock::duration stepping{};
     const float dt = static_cast<float>(s.frame_interval());
     for (int f = 1; f <= frames; ++f) {

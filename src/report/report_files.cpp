@@ -40,12 +40,7 @@ constexpr const char* kPalette = "set linetype 1 lc rgb '#1f77b4' dt 1 lw 2\n"
                                  "set linetype cycle 10\n";
 
 std::string ReportFolder::plot(const std::string& name, const std::string& script) const {
-    return draw(name, {}, "", {script});
-}
-
-std::string ReportFolder::plot_panels(const std::string& name, const std::string& common, const std::string& title,
-                                      const std::vector<std::string>& panels) const {
-    return draw(name, common, title, panels);
+    return plot_panels(name, {}, "", {script});
 }
 
 // Columns × rows of a multiplot of n panels: as square as it goes, wider than tall.
@@ -54,8 +49,8 @@ static std::pair<int, int> panel_layout(std::size_t n) {
     return {cols, static_cast<int>((n + cols - 1) / cols)};
 }
 
-std::string ReportFolder::draw(const std::string& name, const std::string& common, const std::string& title,
-                               const std::vector<std::string>& panels) const {
+std::string ReportFolder::plot_panels(const std::string& name, const std::string& common, const std::string& title,
+                                      const std::vector<std::string>& panels) const {
     const std::string png = "plots/" + name + ".png", temp = png + ".part";
     const bool multi = panels.size() > 1;
     const auto [cols, rows] = panel_layout(panels.size());

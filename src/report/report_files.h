@@ -24,8 +24,6 @@ public:
                             const std::vector<std::string>& panels) const;
 
 private:
-    std::string draw(const std::string& name, const std::string& common, const std::string& title,
-                     const std::vector<std::string>& panels) const;
     std::string dir_;
 };
 
