@@ -161,20 +161,21 @@ TEST(Contacts, BounceApexesFallByRestitutionSquared) {
     for (std::size_t i = 0; i < 10; ++i) EXPECT_NEAR(a[i], 4.75, 0.01 * 4.75) << "bounce " << i;
 }
 
-// A racked break with e = 1, μ = 0, until a ball first reaches a cushion: kinetic energy is
-// never gained (bound: 1e-9 relative, rounding), and is lost only where several balls meet in
-// one step. The goal, energy kept within 1 %, is NOT reached: the cue ball meets the
-// two balls behind the apex in the same step, and a Gauss–Seidel velocity pass with
-// restitution from each contact's own approach shares that three-ball contact inelastically.
-// Measured: 22.4 % of the energy lost at the break (64 substeps), and nothing after it. The
-// bound below pins that figure, so a change to the solver that alters it shows.
-TEST(Contacts, ElasticBreakNeverGainsEnergy) {
+// A racked break with e = 1, μ = 0, until a ball first reaches a cushion. Each bounce is a
+// pairwise elastic collision (the cue's ball meets the two behind it in one step, one after the
+// other), and each of those keeps kinetic energy exactly; what is lost is lost only where an
+// approach is slower than the restitution threshold (below it a contact is inelastic, by
+// design). So: with the default threshold (1 m/s, fast for 3 cm balls), energy is never gained
+// (1e-9 relative: rounding) and is kept within 1 %, the goal (measured: 0.60 % lost); with the
+// threshold at 0, every approach bounces and energy is kept to 1e-9 (measured: 8e-13).
+double lowest_energy_of_elastic_break(double threshold, int& steps_in_contact) {
     Scene s = shipped("billiards.toml");
     for (ParticleDef& p : s.particles) p.restitution = 1.0;
+    s.collisions->restitution_threshold = threshold;
     World w(s);
     const double e0 = w.kinetic_energy();
     double lowest = e0;
-    int steps_in_contact = 0;
+    steps_in_contact = 0;
     for (std::int64_t k = 0; k < s.steps(); ++k) {
         w.step();
         const auto x = w.positions();
@@ -188,8 +189,22 @@ TEST(Contacts, ElasticBreakNeverGainsEnergy) {
         lowest = std::min(lowest, e);
         steps_in_contact += w.overlap_stats().contacts > 0;
     }
-    EXPECT_GT(steps_in_contact, 10); // the break happened before the first cushion
-    EXPECT_NEAR(lowest / e0, 1.0 - 0.224, 0.01);
+    return lowest / e0;
+}
+
+TEST(Contacts, ElasticBreakKeepsEnergyWithinOnePercent) {
+    int contact_steps = 0;
+    const double kept = lowest_energy_of_elastic_break(1.0, contact_steps);
+    std::printf("e = 1 break, threshold 1 m/s: %.3g %% of the energy lost\n", 100.0 * (1.0 - kept));
+    EXPECT_GT(contact_steps, 10); // the break happened before the first cushion
+    EXPECT_GE(kept, 0.99);
+}
+
+TEST(Contacts, ElasticBreakBelowEveryApproachKeepsEnergyExactly) {
+    int contact_steps = 0;
+    const double kept = lowest_energy_of_elastic_break(0.0, contact_steps);
+    EXPECT_GT(contact_steps, 10);
+    EXPECT_NEAR(kept, 1.0, 1e-9);
 }
 
 // Newton's cradle: after the strike the last ball leaves with ≥ 95 % of the striker's speed,

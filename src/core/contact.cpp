@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
 
 #include "constants.h"
@@ -31,13 +32,25 @@ inline double friction_change(double vt, double mu, double normal_change) {
 /// material, tangential) relative velocity set. `Material` false: e = μ = 0 for every circle.
 template <bool kMaterial>
 inline void contact_pair(const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::size_t i,
-                         std::size_t j) {
+                         std::size_t j, std::vector<BodyPair>* bounces) {
     const Body& P = b.body[i];
     const Body& Q = b.body[j];
     const double dx = Q.x - P.x, dy = Q.y - P.y, reach = (P.r + Q.r) * (1.0 + kContactTolerance);
     const double d2 = dx * dx + dy * dy;
     const double wsum = P.w + Q.w;
-    if (!(d2 < reach * reach) || d2 == 0.0 || !(wsum > 0.0)) return;
+    const bool touching = d2 < reach * reach;
+    if constexpr (kMaterial) {
+        // Apart now but overlapping before the position passes: a later push in the pass moved
+        // one of them on (the cue ball meeting two balls at once). A bounce is still a bounce.
+        if (!touching) {
+            const double* s = p.start;
+            const double sx = s[2 * j] - s[2 * i], sy = s[2 * j + 1] - s[2 * i + 1], touch = P.r + Q.r;
+            if (!(sx * sx + sy * sy < touch * touch)) return;
+        }
+    } else if (!touching) {
+        return;
+    }
+    if (d2 == 0.0 || !(wsum > 0.0)) return;
     const double inv_d = 1.0 / std::sqrt(d2), nx = dx * inv_d, ny = dy * inv_d;
     Motion& a = m[i];
     Motion& c = m[j];
@@ -48,12 +61,24 @@ inline void contact_pair(const RelaxBodies& b, std::vector<Motion>& m, const Con
         const Material& mi = (*p.material)[i];
         const Material& mj = (*p.material)[j];
         e = std::max(mi.e, mj.e);
+        if (!touching && !(e > 0.0 && an < -p.threshold)) return; // apart, and no bounce
         mu = std::sqrt(mi.mu * mj.mu);
     }
     const double dvn = normal_change(vn, an, e, p.threshold);
     const double si = P.w / wsum, sj = Q.w / wsum;
     a.vx -= si * dvn * nx, a.vy -= si * dvn * ny;
     c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
+    if constexpr (kMaterial) {
+        // A bounce is a collision of its own: the contacts met after it in this pass see the
+        // approach it leaves (pairwise collisions one after the other, each keeping energy at
+        // e = 1), and the pair goes on the list whose pushes are taken back in full.
+        if (e > 0.0 && an < -p.threshold) {
+            const double da = -(1.0 + e) * an;
+            a.ax -= si * da * nx, a.ay -= si * da * ny;
+            c.ax += sj * da * nx, c.ay += sj * da * ny;
+            bounces->push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+        }
+    }
     if constexpr (kMaterial) {
         if (mu > 0.0) {
             const double tx = -ny, ty = nx;
@@ -72,10 +97,15 @@ inline void contact_pair(const RelaxBodies& b, std::vector<Motion>& m, const Con
 // ending the step at the wall instead loses m g v h per bounce (2 % over ten 5 m bounces at
 // 16 substeps). `h` = 0 (the second wall pass) leaves positions alone.
 template <bool kMaterial>
-inline void contact_wall(Body& c, Motion& v, double gap, double nx, double ny, double e, double mu, double threshold,
-                         double h) {
-    if (!(gap < c.r * kContactTolerance)) return;
+inline void contact_wall(Body& c, Motion& v, double gap, double gap_before, double nx, double ny, double e, double mu,
+                         double threshold, double h) {
+    const bool touching = gap < c.r * kContactTolerance;
+    if constexpr (!kMaterial)
+        if (!touching) return;
     const double vn = nx * v.vx + ny * v.vy, an = nx * v.ax + ny * v.ay;
+    // Apart, but inside the wall before the position passes moved it away: a bounce still counts.
+    if constexpr (kMaterial)
+        if (!touching && !(gap_before < 0.0 && e > 0.0 && an < -threshold)) return;
     const double dvn = normal_change(vn, an, e, threshold);
     if (e > 0.0 && an < -threshold && h > 0.0) {
         const double predicted_gap = gap - (vn - an) * h; // before the position passes moved it by (v − ṽ)h
@@ -108,10 +138,18 @@ void walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, Threa
                 mu = kFriction ? std::sqrt(mu * (*p.material)[k].mu) : 0.0;
             }
             const double h = kFriction ? p.h : 0.0; // positions mirrored in the first wall pass only
-            contact_wall<kMaterial>(c, m[k], c.x - c.r, 1.0, 0.0, e, mu, p.threshold, h);
-            contact_wall<kMaterial>(c, m[k], b.width - c.r - c.x, -1.0, 0.0, e, mu, p.threshold, h);
-            contact_wall<kMaterial>(c, m[k], c.y - c.r, 0.0, 1.0, e, mu, p.threshold, h);
-            contact_wall<kMaterial>(c, m[k], b.height - c.r - c.y, 0.0, -1.0, e, mu, p.threshold, h);
+            // Gaps before the position passes (a bounce off a wall the passes moved it away from);
+            // without material there is no bounce, and they are not looked at.
+            double before[4] = {0.0, 0.0, 0.0, 0.0};
+            if constexpr (kMaterial) {
+                const double sx = p.start[2 * k], sy = p.start[2 * k + 1];
+                before[0] = sx - c.r, before[1] = b.width - c.r - sx;
+                before[2] = sy - c.r, before[3] = b.height - c.r - sy;
+            }
+            contact_wall<kMaterial>(c, m[k], c.x - c.r, before[0], 1.0, 0.0, e, mu, p.threshold, h);
+            contact_wall<kMaterial>(c, m[k], b.width - c.r - c.x, before[1], -1.0, 0.0, e, mu, p.threshold, h);
+            contact_wall<kMaterial>(c, m[k], c.y - c.r, before[2], 0.0, 1.0, e, mu, p.threshold, h);
+            contact_wall<kMaterial>(c, m[k], b.height - c.r - c.y, before[3], 0.0, -1.0, e, mu, p.threshold, h);
         }
     });
 }
@@ -119,32 +157,73 @@ void walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, Threa
 // The pairs of one grid row, in the Gauss–Seidel relaxation's order: the cell's own pairs and
 // the forward neighbours (x+1, y), (x-1, y+1), (x, y+1), (x+1, y+1). Touches rows y and y+1.
 template <bool kMaterial>
-void pairs_in_row(const UniformGrid& g, const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, int cy) {
+void pairs_in_row(const UniformGrid& g, const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, int cy,
+                  std::vector<BodyPair>* bounces) {
     const auto start = g.cell_start();
     const int nx = g.nx(), ny = g.ny();
     for (int cx = 0; cx < nx; ++cx) {
         const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
         for (std::size_t i = start[c]; i < start[c + 1]; ++i) {
             const std::size_t same_hi = start[c + (cx + 1 < nx ? 2 : 1)];
-            for (std::size_t j = i + 1; j < same_hi; ++j) contact_pair<kMaterial>(b, m, p, i, j);
+            for (std::size_t j = i + 1; j < same_hi; ++j) contact_pair<kMaterial>(b, m, p, i, j, bounces);
             if (cy + 1 < ny) {
                 const std::size_t row = static_cast<std::size_t>(cy + 1) * nx;
                 const std::size_t lo = start[row + std::max(cx - 1, 0)];
                 const std::size_t hi = start[row + std::min(cx + 1, nx - 1) + 1];
-                for (std::size_t j = lo; j < hi; ++j) contact_pair<kMaterial>(b, m, p, i, j);
+                for (std::size_t j = lo; j < hi; ++j) contact_pair<kMaterial>(b, m, p, i, j, bounces);
             }
         }
     }
 }
 
+// After the pass, the pairs that bounced: one pass over several contacts of one circle (the
+// cue ball meeting two balls at once) takes each push back along its own normal and so passes
+// part of it on to the circle's other contacts. Sweeps over just these pairs take the rest
+// back: each sets the pair's relative v − ṽ (the push's speed) to 0, shared by the weights, so
+// momentum is kept and the bounce leaves the velocities its collisions gave. Each sweep leaves
+// about a quarter of the last for three balls at 60°; they stop once the largest change is
+// below kBounceSettleTolerance of the pairs' speeds, or after kMaxBounceSweeps. Sorted first:
+// the same order for any thread count.
+void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, std::vector<BodyPair>& bounces) {
+    if (bounces.empty()) return;
+    std::sort(bounces.begin(), bounces.end());
+    double scale = 0.0; // the largest relative speed of a bounced pair, m/s
+    for (const BodyPair& q : bounces) scale = std::max(scale, std::hypot(m[q.j].ax - m[q.i].ax, m[q.j].ay - m[q.i].ay));
+    for (int sweep = 0; sweep < kMaxBounceSweeps; ++sweep) {
+        double largest = 0.0;
+        for (const BodyPair& q : bounces) {
+            Motion& a = m[q.i];
+            Motion& c = m[q.j];
+            const double wi = b.body[q.i].w, wj = b.body[q.j].w;
+            const double si = wi / (wi + wj), sj = wj / (wi + wj);
+            const double px = (c.vx - c.ax) - (a.vx - a.ax), py = (c.vy - c.ay) - (a.vy - a.ay);
+            a.vx += si * px, a.vy += si * py;
+            c.vx -= sj * px, c.vy -= sj * py;
+            largest = std::max(largest, std::max(std::abs(px), std::abs(py)));
+        }
+        if (!(largest > kBounceSettleTolerance * scale)) break;
+    }
+    bounces.clear();
+}
+
 template <bool kMaterial>
-void pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, ThreadPool& pool) {
+void pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
+          std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool) {
     if (b.walls) walls<kMaterial>(b, m, p, pool);
     for (int parity = 0; parity < 2; ++parity) {
         const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
+        if (bounces.size() < blocks.size() / 2) bounces.resize(blocks.size() / 2);
         pool.run(blocks.size() / 2, [&](std::size_t t) {
-            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) pairs_in_row<kMaterial>(g, b, m, p, y);
+            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2)
+                pairs_in_row<kMaterial>(g, b, m, p, y, &bounces[t]);
         });
+    }
+    if constexpr (kMaterial) {
+        for (std::size_t t = 1; t < bounces.size(); ++t) {
+            bounces[0].insert(bounces[0].end(), bounces[t].begin(), bounces[t].end());
+            bounces[t].clear();
+        }
+        if (!bounces.empty()) settle_bounces(b, m, bounces[0]);
     }
     // Again after the pairs (normal only): a pair's push can send a circle back against a wall.
     if (b.walls) walls<kMaterial, false>(b, m, p, pool);
@@ -153,20 +232,22 @@ void pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const Co
 } // namespace
 
 void velocity_pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
-                   ThreadPool& pool) {
+                   std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool) {
     if (p.material)
-        pass<true>(g, b, m, p, pool);
+        pass<true>(g, b, m, p, bounces, pool);
     else
-        pass<false>(g, b, m, p, pool);
+        pass<false>(g, b, m, p, bounces, pool);
 }
 
 void velocity_pass_all_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, bool circles) {
     ThreadPool one(1);
+    std::vector<BodyPair> bounces;
     auto run = [&](auto material) {
         constexpr bool kMaterial = decltype(material)::value;
         if (b.walls) walls<kMaterial, kMaterial>(b, m, p, one);
         for (std::size_t i = 0; circles && i < b.size(); ++i)
-            for (std::size_t j = i + 1; j < b.size(); ++j) contact_pair<kMaterial>(b, m, p, i, j);
+            for (std::size_t j = i + 1; j < b.size(); ++j) contact_pair<kMaterial>(b, m, p, i, j, &bounces);
+        settle_bounces(b, m, bounces);
         if (b.walls) walls<kMaterial, false>(b, m, p, one);
     };
     if (p.material)

@@ -11,6 +11,12 @@
 // for the mass split. Coulomb friction then removes tangential relative speed up to μ times the
 // normal velocity change target − ṽₙ. Circles do not rotate: friction only slides.
 // Pairs combine e by the maximum and μ by the geometric mean, as Box2D does.
+// A bounce is a collision of its own: ṽ of the pair takes the impulse −(1 + e)ṽₙ, so the contacts
+// visited after it see the approach it leaves (pairwise collisions one after the other, each
+// keeping energy at e = 1); a pair that overlapped before the passes counts even if a later push
+// moved it apart; and after the pass, sweeps over the bounced pairs take back the rest of their
+// push (the part one sweep passes on between a circle's contacts), so they leave with ṽ.
+#include <cstdint>
 #include <vector>
 
 #include "grid.h"
@@ -20,11 +26,17 @@
 namespace vbx {
 
 /// One circle's velocity in the pass, in the bodies' (grid) order: v, being solved, and ṽ, the
-/// velocity before the position passes. 32 bytes, aligned like Body.
+/// velocity before the position passes with the bounces met so far. 32 bytes, aligned like Body.
 struct alignas(32) Motion {
     double vx, vy, ax, ay;
 };
 static_assert(sizeof(Motion) == 32 && alignof(Motion) == 32);
+
+/// Two bodies by their index in grid order, i < j.
+struct BodyPair {
+    std::uint32_t i, j;
+    auto operator<=>(const BodyPair&) const = default;
+};
 
 /// Restitution e (0–1) and friction μ of one circle.
 struct Material {
@@ -35,6 +47,7 @@ struct ContactParams {
     double threshold = 1.0;             // m/s: approaches slower than this do not bounce
     double wall_e = 0.0, wall_mu = 0.0; // the window's walls
     double h = 0.0;                     // the step, s (a bounce off a wall mirrors its depth)
+    const double* start = nullptr;      // with material: 2 per body in grid order, centres before the passes
     /// Per body in grid order; empty when every e and μ is 0 (the pass then does less work).
     const std::vector<Material>* material = nullptr;
 };
@@ -42,8 +55,9 @@ struct ContactParams {
 /// The velocity pass over the contacts the grid finds (bodies and motion in the grid's order),
 /// walls first and last when b.walls is set (a bounce off a wall also moves the circle). Deterministic for any thread
 /// count, in the Gauss–Seidel relaxation's order (even rows, then odd rows).
+/// `bounces` is scratch space (one list per task) for the pairs that bounced.
 void velocity_pass(const UniformGrid& grid, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
-                   ThreadPool& pool);
+                   std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool);
 
 /// The same over all pairs i < j in index order (the all-pairs broad phase); with `circles`
 /// false, the walls only.

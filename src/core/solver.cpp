@@ -172,6 +172,10 @@ void Solver::relax_and_clamp(int passes) {
 void Solver::solve_contact_velocities() {
     const std::vector<double>* kept = kept_velocity();
     motion_.resize(size());
+    if (contact_.material) {
+        start_.resize(2 * size());
+        contact_.start = start_.data();
+    }
     parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
             const std::size_t i = bodies_.id[k];
@@ -186,11 +190,14 @@ void Solver::solve_contact_velocities() {
                 ay = (*kept)[2 * i + 1];
             }
             motion_[k] = {ax + (b.x - x) / h_, ay + (b.y - y) / h_, ax, ay};
-            if (contact_.material) material_k_[k] = material_[i];
+            if (contact_.material) {
+                material_k_[k] = material_[i];
+                start_[2 * k] = x, start_[2 * k + 1] = y;
+            }
         }
     });
     if (collisions_->circles && collisions_->broad_phase == BroadPhase::grid)
-        velocity_pass(grid_, bodies_, motion_, contact_, *pool_);
+        velocity_pass(grid_, bodies_, motion_, contact_, bounces_, *pool_);
     else
         velocity_pass_all_pairs(bodies_, motion_, contact_, collisions_->circles);
 }
