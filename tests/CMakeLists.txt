@@ -82,3 +82,10 @@ endif()
 add_test(NAME golden_check
          COMMAND verletbox golden check ${PROJECT_SOURCE_DIR}/tests/golden/golden.toml
                  --out ${CMAKE_CURRENT_BINARY_DIR}/golden_out --junit ${CMAKE_CURRENT_BINARY_DIR}/golden.xml)
+
+# The example project's golden frame, here too: the installed-package stage of tools/test.sh
+# checks it through the library, and a physics change that moves it should fail the first
+# `ctest`, not only that later stage.
+add_test(NAME example_golden_check
+         COMMAND verletbox golden check ${PROJECT_SOURCE_DIR}/examples/golden_test/golden.toml
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/example_golden_out)
