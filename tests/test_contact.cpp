@@ -269,12 +269,14 @@ TEST(Contacts, ShippedScenesNeverGainEnergy) {
     EXPECT_GE(checked, 15);
 }
 
-// The hexagonally packed pile, exactly touching, under gravity, over 10 s. The goal (kinetic
-// energy ≤ 1e-9 J a circle, no circle moving more than 1e-6 m) is NOT reached: one
-// Gauss–Seidel pass a substep leaves each contact a fraction of g h² of overlap, and the
-// stack breathes. The measured figures (printed) are pinned within 2× so that a change shows.
-TEST(Contacts, HexPileStaysNearlyAtRest) {
-    const Scene s = shipped("rest_hex.toml");
+// A pile that starts at rest, over its 10 s: the kinetic energy a circle, mean of the frames of
+// the last second, and the largest distance any circle moved from its start.
+struct RestFigures {
+    double ke_per_circle = 0.0, moved = 0.0;
+};
+
+RestFigures rest_figures(const std::string& name) {
+    const Scene s = shipped(name);
     World w(s);
     const std::vector<double> x0(w.positions().begin(), w.positions().end());
     double ke_sum = 0.0;
@@ -283,12 +285,36 @@ TEST(Contacts, HexPileStaysNearlyAtRest) {
         w.step();
         if (k % s.substeps == 0 && w.time() > s.duration - 1.0 - 1e-9) ke_sum += w.kinetic_energy(), ++frames;
     }
-    double moved = 0.0;
+    RestFigures r;
     for (std::size_t i = 0; i < w.size(); ++i)
-        moved = std::max(moved, std::hypot(w.positions()[2 * i] - x0[2 * i], w.positions()[2 * i + 1] - x0[2 * i + 1]));
-    const double ke_per_circle = ke_sum / frames / static_cast<double>(w.size());
-    std::printf("rest_hex: kinetic energy a circle, mean of the last second %.3g J; largest move %.3g m\n",
-                ke_per_circle, moved);
+        r.moved =
+            std::max(r.moved, std::hypot(w.positions()[2 * i] - x0[2 * i], w.positions()[2 * i + 1] - x0[2 * i + 1]));
+    r.ke_per_circle = ke_sum / frames / static_cast<double>(w.size());
+    std::printf("%s: kinetic energy a circle, mean of the last second %.3g J; largest move %.3g m\n", name.c_str(),
+                r.ke_per_circle, r.moved);
+    return r;
+}
+
+// A hexagonal pyramid on a static base, exactly touching, under gravity: nothing jammed. It
+// comes to rest to rounding (measured 1.7e-26 J a circle; the goal is 1e-9 J), but it settles
+// first: one Gauss–Seidel pass a substep holds each contact's load with an overlap of order
+// g h², so the stack sinks into itself by 1.13 mm (the goal of 1e-6 m is NOT reached; it falls
+// as h²: 0.22 mm at 16 substeps, 14 µm at 64, in rest_hex). The sinking is pinned within 2×.
+TEST(Contacts, HexPyramidComesToRest) {
+    const RestFigures r = rest_figures("rest_pyramid.toml");
+    EXPECT_LE(r.ke_per_circle, 1e-9);
+    EXPECT_LT(r.moved, 2.0 * 1.13e-3);
+}
+
+// The same packing filling a box exactly ten diameters wide (rows of 10 and 9 from wall to
+// wall): jammed. Here the goal (1e-9 J a circle, no move over 1e-6 m) is NOT reached: the rows
+// that span the box keep jittering sideways, about 1e-3 m/s, however small h (3.5e-7 J at 8
+// substeps, 5.2e-9 J at 64). Two rows (10 and 9) are enough; in a box 0.1 % wider they come to
+// rest (1e-11 J a circle or less).
+// The measured figures are pinned within 2× so that a change shows.
+TEST(Contacts, JammedHexPileStaysNearlyAtRest) {
+    const RestFigures r = rest_figures("rest_hex.toml");
+    const double ke_per_circle = r.ke_per_circle, moved = r.moved;
     EXPECT_LT(ke_per_circle, 2.0 * 3.5e-7);
     EXPECT_LT(moved, 2.0 * 9.0e-4);
 }

@@ -193,8 +193,8 @@ radius = 0.5
     far.particles[1].position = far.particles[0].position;
     EXPECT_EQ(initial_overlaps(far).pairs, 1u);
 
-    // Exactly touching (the hexagonal rest pile) and a loose lattice: no overlap reported.
-    for (const char* name : {"rest_hex.toml", "pile_5k.toml"}) {
+    // Exactly touching (the hexagonal rest piles) and a loose lattice: no overlap reported.
+    for (const char* name : {"rest_hex.toml", "rest_pyramid.toml", "pile_5k.toml"}) {
         const Scene s = load_scene_file(test::scene_path(name));
         EXPECT_EQ(initial_overlaps(s).pairs, 0u) << name;
         EXPECT_TRUE(warnings_with(s, "overlaps at t = 0").empty()) << name;
