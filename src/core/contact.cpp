@@ -21,6 +21,15 @@ inline double normal_change(double vn, double approach, double e, double thresho
     return vn > approach ? approach - vn : 0.0;
 }
 
+// normal_change at e = 0, bit for bit, without a branch on which case the contact is in (in a
+// dense pile that is a coin flip, and a mispredicted branch sits on the chain of dependent
+// pairs): −vₙ when approaching, else −vₙ + min(ṽₙ, vₙ) = min(ṽₙ − vₙ, 0). Measured on pile_20k,
+// 200 frames, 1 thread, 8 runs each, alternating: 8.8 against 10.1 ms/frame with the branch.
+inline double inelastic_change(double vn, double approach) {
+    const double keep = approach >= 0.0 ? 1.0 : 0.0;
+    return -vn + keep * std::min(approach, vn);
+}
+
 // Friction's velocity change along t: removes the tangential relative speed vt, at most
 // μ × the normal velocity change (Coulomb, in impulses per unit effective mass).
 inline double friction_change(double vt, double mu, double normal_change) {
@@ -64,7 +73,11 @@ inline void contact_pair(const RelaxBodies& b, std::vector<Motion>& m, const Con
         if (!touching && !(e > 0.0 && an < -p.threshold)) return; // apart, and no bounce
         mu = std::sqrt(mi.mu * mj.mu);
     }
-    const double dvn = normal_change(vn, an, e, p.threshold);
+    double dvn;
+    if constexpr (kMaterial)
+        dvn = normal_change(vn, an, e, p.threshold);
+    else
+        dvn = inelastic_change(vn, an);
     const double si = P.w / wsum, sj = Q.w / wsum;
     a.vx -= si * dvn * nx, a.vy -= si * dvn * ny;
     c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
