@@ -21,6 +21,9 @@ inline double normal_change(double vn, double approach, double e, double thresho
     return vn > approach ? approach - vn : 0.0;
 }
 
+// A contact bounces when it has restitution and approached faster than the threshold.
+inline bool is_bounce(double approach, double e, double threshold) { return e > 0.0 && approach < -threshold; }
+
 // normal_change at e = 0, bit for bit, without a branch on which case the contact is in (in a
 // dense pile that is a coin flip, and a mispredicted branch sits on the chain of dependent
 // pairs): −vₙ when approaching, else −vₙ + min(ṽₙ, vₙ) = min(ṽₙ − vₙ, 0). Measured on pile_20k,
@@ -70,7 +73,7 @@ inline void contact_pair(const RelaxBodies& b, std::vector<Motion>& m, const Con
         const Material& mi = (*p.material)[i];
         const Material& mj = (*p.material)[j];
         e = std::max(mi.e, mj.e);
-        if (!touching && !(e > 0.0 && an < -p.threshold)) return; // apart, and no bounce
+        if (!touching && !is_bounce(an, e, p.threshold)) return; // apart, and no bounce
         mu = std::sqrt(mi.mu * mj.mu);
     }
     double dvn;
@@ -85,7 +88,7 @@ inline void contact_pair(const RelaxBodies& b, std::vector<Motion>& m, const Con
         // A bounce is a collision of its own: the contacts met after it in this pass see the
         // approach it leaves (pairwise collisions one after the other, each keeping energy at
         // e = 1), and the pair goes on the list whose pushes are taken back in full.
-        if (e > 0.0 && an < -p.threshold) {
+        if (is_bounce(an, e, p.threshold)) {
             const double da = -(1.0 + e) * an;
             a.ax -= si * da * nx, a.ay -= si * da * ny;
             c.ax += sj * da * nx, c.ay += sj * da * ny;
@@ -118,9 +121,9 @@ inline void contact_wall(Body& c, Motion& v, double gap, double gap_before, doub
     const double vn = nx * v.vx + ny * v.vy, an = nx * v.ax + ny * v.ay;
     // Apart, but inside the wall before the position passes moved it away: a bounce still counts.
     if constexpr (kMaterial)
-        if (!touching && !(gap_before < 0.0 && e > 0.0 && an < -threshold)) return;
+        if (!touching && !(gap_before < 0.0 && is_bounce(an, e, threshold))) return;
     const double dvn = normal_change(vn, an, e, threshold);
-    if (e > 0.0 && an < -threshold && h > 0.0) {
+    if (is_bounce(an, e, threshold) && h > 0.0) {
         const double predicted_gap = gap - (vn - an) * h; // before the position passes moved it by (v − ṽ)h
         if (predicted_gap < 0.0) c.x -= e * predicted_gap * nx, c.y -= e * predicted_gap * ny;
     }
@@ -225,10 +228,11 @@ void pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const Co
     if (b.walls) walls<kMaterial>(b, m, p, pool);
     for (int parity = 0; parity < 2; ++parity) {
         const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
-        if (bounces.size() < blocks.size() / 2) bounces.resize(blocks.size() / 2);
+        if constexpr (kMaterial)
+            if (bounces.size() < blocks.size() / 2) bounces.resize(blocks.size() / 2);
         pool.run(blocks.size() / 2, [&](std::size_t t) {
             for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2)
-                pairs_in_row<kMaterial>(g, b, m, p, y, &bounces[t]);
+                pairs_in_row<kMaterial>(g, b, m, p, y, kMaterial ? &bounces[t] : nullptr);
         });
     }
     if constexpr (kMaterial) {
