@@ -61,14 +61,24 @@ inline void stop_at_walls(const RelaxBodies& b, Body& c, Body& partner, double m
     }
 }
 
+// The circle's centre is in [r, size - r] on both axes, where stop_at_walls keeps every push.
+inline bool inside_window(const RelaxBodies& b, const Body& c) {
+    return c.x >= c.r && c.x <= b.width - c.r && c.y >= c.r && c.y <= b.height - c.r;
+}
+
 // Move the pair by its correction factor f along (dx, dy) (see `correction`), walls included.
+// Both circles inside the window after the push: stop_at_walls would refuse nothing (it keeps
+// `after` and passes 0 on), so it is skipped. That is the same result bit for bit, and it keeps
+// the walls' min/max off the chain of dependent pairs; the branch is all but always taken in
+// a pile (pile_20k, 300 frames, 1 thread, medians of 8 alternating runs: 10.7 against 12.5
+// ms/frame).
 inline void apply_pair(RelaxBodies& b, Body& p, Body& q, double dx, double dy, double f) {
     const double px = p.w * f * dx, py = p.w * f * dy, qx = -q.w * f * dx, qy = -q.w * f * dy;
     p.x += px;
     p.y += py;
     q.x += qx;
     q.y += qy;
-    if (b.walls) {
+    if (b.walls && !(inside_window(b, p) && inside_window(b, q))) [[unlikely]] {
         stop_at_walls(b, p, q, px, py);
         stop_at_walls(b, q, p, qx, qy);
     }
