@@ -27,7 +27,10 @@ void ThreadPool::drain(std::unique_lock<std::mutex>& lock) {
         lock.unlock();
         (*fn_)(task);
         lock.lock();
-        if (++finished_ == tasks_) done_.notify_all();
+        if (++finished_ == tasks_) {
+            all_done_.store(true, std::memory_order_release);
+            done_.notify_all();
+        }
     }
 }
 
@@ -57,9 +60,18 @@ void ThreadPool::run(std::size_t tasks, const std::function<void(std::size_t)>& 
     tasks_ = tasks;
     next_ = 0;
     finished_ = 0;
+    all_done_.store(false, std::memory_order_relaxed);
     generation_.fetch_add(1, std::memory_order_release);
     wake_.notify_all();
     drain(lock);
+    // The caller's own tasks are done; the workers' last ones usually end within microseconds.
+    // Spin for them with the lock released rather than sleep: a futex wake-up costs more than
+    // a stage of a small scene.
+    if (finished_ != tasks_) {
+        lock.unlock();
+        for (int spin = 0; spin < 20000 && !all_done_.load(std::memory_order_acquire); ++spin) __builtin_ia32_pause();
+        lock.lock();
+    }
     done_.wait(lock, [&] { return finished_ == tasks_; });
     fn_ = nullptr;
 }

@@ -38,6 +38,7 @@ private:
     const std::function<void(std::size_t)>* fn_ = nullptr;
     std::size_t tasks_ = 0, next_ = 0, finished_ = 0;
     std::atomic<std::uint64_t> generation_{0};
+    std::atomic<bool> all_done_{false}; // finished_ == tasks_, readable without the lock
     bool stop_ = false;
 };
 
