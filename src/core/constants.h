@@ -14,16 +14,6 @@ namespace vbx {
 /// that is really apart is not stopped early by more than that.
 inline constexpr double kContactTolerance = 1e-3;
 
-/// Sweeps of the velocity pass over just the pairs that bounced in a step, taking back the
-/// push the first sweep passed on between the contacts of one circle (contact.cpp,
-/// settle_bounces): they stop once the largest change is below kBounceSettleTolerance of the
-/// pairs' relative speed, or after kMaxBounceSweeps. Each sweep leaves about a quarter of the
-/// last for three balls at 60° (20 sweeps to 1e-12): the e = 1 billiards break, whose cue'd
-/// ball meets two balls at once, keeps its energy to 1e-13 with them and loses 9.8 % without.
-/// A step without bounces runs none.
-inline constexpr int kMaxBounceSweeps = 64;
-inline constexpr double kBounceSettleTolerance = 1e-12;
-
 /// Passes spent at t = 0 pushing circles that were placed overlapping apart without giving them
 /// speed (positions and previous positions move together). A scene that still overlaps after
 /// these is denser than its window allows (`check` says so); its run goes on from there.

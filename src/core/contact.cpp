@@ -194,30 +194,60 @@ void pairs_in_row(const UniformGrid& g, const RelaxBodies& b, std::vector<Motion
 
 // After the pass, the pairs that bounced: one pass over several contacts of one circle (the
 // cue ball meeting two balls at once) takes each push back along its own normal and so passes
-// part of it on to the circle's other contacts. Sweeps over just these pairs take the rest
-// back: each sets the pair's relative v − ṽ (the push's speed) to 0, shared by the weights, so
-// momentum is kept and the bounce leaves the velocities its collisions gave. Each sweep leaves
-// about a quarter of the last for three balls at 60°; they stop once the largest change is
-// below kBounceSettleTolerance of the pairs' speeds, or after kMaxBounceSweeps. Sorted first:
-// the same order for any thread count.
+// part of it on to the circle's other contacts. What is left of the push, p = v − ṽ, is taken
+// back as a whole: every circle of a cluster of bounced pairs (connected through them) leaves
+// with the cluster's common push, the mean of p weighted by 1/w (Σ m p / Σ m for the mass
+// split), so momentum is kept; a cluster holding a static circle leaves with that circle's
+// push, 0. That is the limit of sweeps that each set a pair's relative push to 0 (each such
+// sweep keeps Σ p/w, and the limit has the same p across every bounced pair), reached at once:
+// sweeps leave about a quarter for three balls at 60°, but converge slowly on the hundreds of
+// bounces of a dense elastic pile, where 64 sweeps left up to 0.7 % of a pair's speed.
+// Sorted first: the same clusters and sums for any thread count.
 void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, std::vector<BodyPair>& bounces) {
     if (bounces.empty()) return;
     std::sort(bounces.begin(), bounces.end());
-    double scale = 0.0; // the largest relative speed of a bounced pair, m/s
-    for (const BodyPair& q : bounces) scale = std::max(scale, std::hypot(m[q.j].ax - m[q.i].ax, m[q.j].ay - m[q.i].ay));
-    for (int sweep = 0; sweep < kMaxBounceSweeps; ++sweep) {
-        double largest = 0.0;
-        for (const BodyPair& q : bounces) {
-            Motion& a = m[q.i];
-            Motion& c = m[q.j];
-            const double wi = b.body[q.i].w, wj = b.body[q.j].w;
-            const double si = wi / (wi + wj), sj = wj / (wi + wj);
-            const double px = (c.vx - c.ax) - (a.vx - a.ax), py = (c.vy - c.ay) - (a.vy - a.ay);
-            a.vx += si * px, a.vy += si * py;
-            c.vx -= sj * px, c.vy -= sj * py;
-            largest = std::max(largest, std::max(std::abs(px), std::abs(py)));
+    std::vector<std::uint32_t> bodies;
+    bodies.reserve(2 * bounces.size());
+    for (const BodyPair& q : bounces) bodies.push_back(q.i), bodies.push_back(q.j);
+    std::sort(bodies.begin(), bodies.end());
+    bodies.erase(std::unique(bodies.begin(), bodies.end()), bodies.end());
+    const std::size_t n = bodies.size();
+    auto local = [&](std::uint32_t k) {
+        return static_cast<std::size_t>(std::lower_bound(bodies.begin(), bodies.end(), k) - bodies.begin());
+    };
+    // Clusters: union–find over the bounced pairs, each root the cluster's lowest index.
+    std::vector<std::size_t> parent(n);
+    for (std::size_t k = 0; k < n; ++k) parent[k] = k;
+    auto find = [&](std::size_t k) {
+        while (parent[k] != k) k = parent[k] = parent[parent[k]];
+        return k;
+    };
+    for (const BodyPair& q : bounces) {
+        const std::size_t ri = find(local(q.i)), rj = find(local(q.j));
+        if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
+    }
+    // Each cluster's common push: Σ p/w over Σ 1/w, or a static circle's push.
+    struct Sum {
+        double px = 0.0, py = 0.0, weight = 0.0;
+        bool pinned = false;
+    };
+    std::vector<Sum> sum(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const Motion& v = m[bodies[k]];
+        const double w = b.body[bodies[k]].w, px = v.vx - v.ax, py = v.vy - v.ay;
+        Sum& s = sum[find(k)];
+        if (s.pinned) continue;
+        if (!(w > 0.0)) {
+            s = {px, py, 1.0, true};
+            continue;
         }
-        if (!(largest > kBounceSettleTolerance * scale)) break;
+        s.px += px / w, s.py += py / w, s.weight += 1.0 / w;
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+        Motion& v = m[bodies[k]];
+        if (!(b.body[bodies[k]].w > 0.0)) continue;
+        const Sum& s = sum[find(k)];
+        v.vx = v.ax + s.px / s.weight, v.vy = v.ay + s.py / s.weight;
     }
     bounces.clear();
 }

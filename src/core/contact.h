@@ -14,8 +14,10 @@
 // A bounce is a collision of its own: ṽ of the pair takes the impulse −(1 + e)ṽₙ, so the contacts
 // visited after it see the approach it leaves (pairwise collisions one after the other, each
 // keeping energy at e = 1); a pair that overlapped before the passes counts even if a later push
-// moved it apart; and after the pass, sweeps over the bounced pairs take back the rest of their
-// push (the part one sweep passes on between a circle's contacts), so they leave with ṽ.
+// moved it apart; and after the pass, what is left of the push in the bounced pairs (the part
+// one pass hands on between a circle's contacts) is taken back: each cluster of bounced pairs
+// leaves with one common push, its momentum-weighted mean, so the pairs leave with ṽ's relative
+// velocities and momentum is kept.
 #include <cstdint>
 #include <vector>
 
