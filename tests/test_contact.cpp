@@ -244,29 +244,43 @@ TEST(Contacts, SlidingCircleStopsWhereCoulombSays) {
 // from the energy at t by up to m |v| |g| h/2 a circle; the bound is twice the sum of that,
 // with |v| ≤ √(v₀² + 2|g|H). Left out: hard_outside.toml, whose circle wider than the window
 // is held in an overlap no position can remove (no state meets all its constraints).
+void expect_never_gains_energy(Scene s, const std::string& name) {
+    s.duration = std::min(s.duration, 4.0);
+    World w(s);
+    const double e0 = w.kinetic_energy() + w.potential_energy();
+    const double g = s.forces.gravity ? std::hypot(s.forces.gravity->x, s.forces.gravity->y) : 0.0;
+    double bound = 1e-12 * (std::abs(e0) + 1.0);
+    for (const ParticleDef& p : s.particles)
+        if (!p.fixed) bound += p.mass * std::sqrt(dot(p.velocity, p.velocity) + 2.0 * g * s.height) * g * s.h;
+    double worst = -1e300;
+    for (std::int64_t k = 1; k <= s.steps(); ++k) {
+        w.step();
+        if (k % s.substeps) continue;
+        worst = std::max(worst, w.kinetic_energy() + w.potential_energy() - e0);
+    }
+    EXPECT_LE(worst, bound) << name << ": E0 = " << e0;
+}
+
 TEST(Contacts, ShippedScenesNeverGainEnergy) {
     int checked = 0;
     for (const auto& entry : std::filesystem::directory_iterator(VERLETBOX_SCENES_DIR)) {
         Scene s = load_scene_file(entry.path().string());
         if (!s.collisions || !s.forces.winds.empty() || s.particles.size() > 5000) continue;
         if (entry.path().filename() == "hard_outside.toml") continue;
-        s.duration = std::min(s.duration, 4.0);
-        World w(s);
-        const double e0 = w.kinetic_energy() + w.potential_energy();
-        const double g = s.forces.gravity ? std::hypot(s.forces.gravity->x, s.forces.gravity->y) : 0.0;
-        double bound = 1e-12 * (std::abs(e0) + 1.0);
-        for (const ParticleDef& p : s.particles)
-            if (!p.fixed) bound += p.mass * std::sqrt(dot(p.velocity, p.velocity) + 2.0 * g * s.height) * g * s.h;
-        double worst = -1e300;
-        for (std::int64_t k = 1; k <= s.steps(); ++k) {
-            w.step();
-            if (k % s.substeps) continue;
-            worst = std::max(worst, w.kinetic_energy() + w.potential_energy() - e0);
-        }
-        EXPECT_LE(worst, bound) << entry.path().filename() << ": E0 = " << e0;
+        expect_never_gains_energy(s, entry.path().filename().string());
         ++checked;
     }
     EXPECT_GE(checked, 15);
+}
+
+// The same for a dense elastic pile: pile_5k with restitution 1 for every circle, landing.
+// Each bounce here meets several others in one step and the walls are bounced off too; a wall's
+// bounce once did not reach ṽ, and the bounce settling then added 0.26 MJ to its 3.0 MJ by 4 s
+// (bouncy_column.toml, in the test above, went from 2.4 to 170 kJ).
+TEST(Contacts, ElasticPileNeverGainsEnergy) {
+    Scene s = shipped("pile_5k.toml");
+    for (ParticleDef& p : s.particles) p.restitution = 1.0;
+    expect_never_gains_energy(s, "pile_5k with restitution 1");
 }
 
 // A pile that starts at rest, over its 10 s: the kinetic energy a circle, mean of the frames of

@@ -128,6 +128,15 @@ inline void contact_wall(Body& c, Motion& v, double gap, double gap_before, doub
         if (predicted_gap < 0.0) c.x -= e * predicted_gap * nx, c.y -= e * predicted_gap * ny;
     }
     v.vx += dvn * nx, v.vy += dvn * ny;
+    // A bounce off a wall is a collision of its own, as a pair's is: ṽ takes the impulse
+    // −(1 + e)ṽₙ, so the pairs met after it, and the bounce settling (which leaves a circle with
+    // ṽ and its cluster's push), keep it. Without this the settling took the wall's bounce back
+    // and the second wall pass made it again from the stale ṽ: 20 elastic balls in a column
+    // went from 2.4 kJ to 190 kJ in 10 s, and pile_5k with e = 1 rose 13 % above its start.
+    if (is_bounce(an, e, threshold) && h > 0.0) {
+        const double da = -(1.0 + e) * an;
+        v.ax += da * nx, v.ay += da * ny;
+    }
     if constexpr (kMaterial) {
         if (mu > 0.0) {
             const double tx = -ny, ty = nx;
@@ -192,13 +201,21 @@ void pairs_in_row(const UniformGrid& g, const RelaxBodies& b, std::vector<Motion
     }
 }
 
+// Within kContactTolerance of one of the window's walls.
+inline bool touches_wall(const RelaxBodies& b, const Body& c) {
+    const double t = c.r * kContactTolerance;
+    return c.x - c.r < t || b.width - c.r - c.x < t || c.y - c.r < t || b.height - c.r - c.y < t;
+}
+
 // After the pass, the pairs that bounced: one pass over several contacts of one circle (the
 // cue ball meeting two balls at once) takes each push back along its own normal and so passes
 // part of it on to the circle's other contacts. What is left of the push, p = v − ṽ, is taken
 // back as a whole: every circle of a cluster of bounced pairs (connected through them) leaves
 // with the cluster's common push, the mean of p weighted by 1/w (Σ m p / Σ m for the mass
 // split), so momentum is kept; a cluster holding a static circle leaves with that circle's
-// push, 0. That is the limit of sweeps that each set a pair's relative push to 0 (each such
+// push, 0, and so does one touching a wall (a wall is static too: it takes momentum, and a
+// common push would carry what it refused; 20 elastic balls in a column rose 46 J above their
+// 2.4 kJ start in 10 s with that push, 9 J without). That is the limit of sweeps that each set a pair's relative push to 0 (each such
 // sweep keeps Σ p/w, and the limit has the same p across every bounced pair), reached at once:
 // sweeps leave about a quarter for three balls at 60°, but converge slowly on the hundreds of
 // bounces of a dense elastic pile, where 64 sweeps left up to 0.7 % of a pair's speed.
@@ -239,6 +256,10 @@ void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, std::vector<Bo
         if (s.pinned) continue;
         if (!(w > 0.0)) {
             s = {px, py, 1.0, true};
+            continue;
+        }
+        if (b.walls && touches_wall(b, b.body[bodies[k]])) { // a wall is a static body
+            s = {0.0, 0.0, 1.0, true};
             continue;
         }
         s.px += px / w, s.py += py / w, s.weight += 1.0 / w;
