@@ -113,15 +113,15 @@ inline void contact_pair(const RelaxBodies& b, std::vector<Motion>& m, const Con
 // ending the step at the wall instead loses m g v h per bounce (2 % over ten 5 m bounces at
 // 16 substeps). `h` = 0 (the second wall pass) leaves positions alone.
 template <bool kMaterial>
-inline void contact_wall(Body& c, Motion& v, double gap, double gap_before, double nx, double ny, double e, double mu,
+inline bool contact_wall(Body& c, Motion& v, double gap, double gap_before, double nx, double ny, double e, double mu,
                          double threshold, double h) {
     const bool touching = gap < c.r * kContactTolerance;
     if constexpr (!kMaterial)
-        if (!touching) return;
+        if (!touching) return false;
     const double vn = nx * v.vx + ny * v.vy, an = nx * v.ax + ny * v.ay;
     // Apart, but inside the wall before the position passes moved it away: a bounce still counts.
     if constexpr (kMaterial)
-        if (!touching && !(gap_before < 0.0 && is_bounce(an, e, threshold))) return;
+        if (!touching && !(gap_before < 0.0 && is_bounce(an, e, threshold))) return false;
     const double dvn = normal_change(vn, an, e, threshold);
     if (is_bounce(an, e, threshold) && h > 0.0) {
         const double predicted_gap = gap - (vn - an) * h; // before the position passes moved it by (v − ṽ)h
@@ -144,6 +144,7 @@ inline void contact_wall(Body& c, Motion& v, double gap, double gap_before, doub
             v.vx += dvt * tx, v.vy += dvt * ty;
         }
     }
+    return true;
 }
 
 // kMaterial: restitution and friction as given; the second wall pass (after the pairs) runs
@@ -171,10 +172,11 @@ void walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, Threa
                 before[0] = sx - c.r, before[1] = b.width - c.r - sx;
                 before[2] = sy - c.r, before[3] = b.height - c.r - sy;
             }
-            contact_wall<kMaterial>(c, m[k], c.x - c.r, before[0], 1.0, 0.0, e, mu, p.threshold, h);
-            contact_wall<kMaterial>(c, m[k], b.width - c.r - c.x, before[1], -1.0, 0.0, e, mu, p.threshold, h);
-            contact_wall<kMaterial>(c, m[k], c.y - c.r, before[2], 0.0, 1.0, e, mu, p.threshold, h);
-            contact_wall<kMaterial>(c, m[k], b.height - c.r - c.y, before[3], 0.0, -1.0, e, mu, p.threshold, h);
+            bool met = contact_wall<kMaterial>(c, m[k], c.x - c.r, before[0], 1.0, 0.0, e, mu, p.threshold, h);
+            met |= contact_wall<kMaterial>(c, m[k], b.width - c.r - c.x, before[1], -1.0, 0.0, e, mu, p.threshold, h);
+            met |= contact_wall<kMaterial>(c, m[k], c.y - c.r, before[2], 0.0, 1.0, e, mu, p.threshold, h);
+            met |= contact_wall<kMaterial>(c, m[k], b.height - c.r - c.y, before[3], 0.0, -1.0, e, mu, p.threshold, h);
+            if constexpr (kMaterial && kFriction) p.at_wall[k] = met;
         }
     });
 }
@@ -213,14 +215,16 @@ inline bool touches_wall(const RelaxBodies& b, const Body& c) {
 // back as a whole: every circle of a cluster of bounced pairs (connected through them) leaves
 // with the cluster's common push, the mean of p weighted by 1/w (Σ m p / Σ m for the mass
 // split), so momentum is kept; a cluster holding a static circle leaves with that circle's
-// push, 0, and so does one touching a wall (a wall is static too: it takes momentum, and a
-// common push would carry what it refused; 20 elastic balls in a column rose 46 J above their
-// 2.4 kJ start in 10 s with that push, 9 J without). That is the limit of sweeps that each set a pair's relative push to 0 (each such
+// push, 0, and so does one with a circle a wall acted on in this step or touching one now (a
+// wall is static too: it takes momentum, and its contact sets the circle's normal velocity
+// outright, so a common push would carry what it refused or overrode: 20 elastic balls in a
+// column rose 46 J above their 2.4 kJ start in 10 s with that push, and 140 in a box 114 J in
+// 4 s counting only the circles touching a wall at the end; neither rises now). That is the limit of sweeps that each set a pair's relative push to 0 (each such
 // sweep keeps Σ p/w, and the limit has the same p across every bounced pair), reached at once:
 // sweeps leave about a quarter for three balls at 60°, but converge slowly on the hundreds of
 // bounces of a dense elastic pile, where 64 sweeps left up to 0.7 % of a pair's speed.
 // Sorted first: the same clusters and sums for any thread count.
-void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, std::vector<BodyPair>& bounces) {
+void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::vector<BodyPair>& bounces) {
     if (bounces.empty()) return;
     std::sort(bounces.begin(), bounces.end());
     std::vector<std::uint32_t> bodies;
@@ -258,7 +262,7 @@ void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, std::vector<Bo
             s = {px, py, 1.0, true};
             continue;
         }
-        if (b.walls && touches_wall(b, b.body[bodies[k]])) { // a wall is a static body
+        if (b.walls && (p.at_wall[bodies[k]] || touches_wall(b, b.body[bodies[k]]))) { // a wall is a static body
             s = {0.0, 0.0, 1.0, true};
             continue;
         }
@@ -291,7 +295,7 @@ void pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const Co
             bounces[0].insert(bounces[0].end(), bounces[t].begin(), bounces[t].end());
             bounces[t].clear();
         }
-        if (!bounces.empty()) settle_bounces(b, m, bounces[0]);
+        if (!bounces.empty()) settle_bounces(b, m, p, bounces[0]);
     }
     // Again after the pairs (normal only): a pair's push can send a circle back against a wall.
     if (b.walls) walls<kMaterial, false>(b, m, p, pool);
@@ -315,7 +319,7 @@ void velocity_pass_all_pairs(RelaxBodies& b, std::vector<Motion>& m, const Conta
         if (b.walls) walls<kMaterial, kMaterial>(b, m, p, one);
         for (std::size_t i = 0; circles && i < b.size(); ++i)
             for (std::size_t j = i + 1; j < b.size(); ++j) contact_pair<kMaterial>(b, m, p, i, j, &bounces);
-        settle_bounces(b, m, bounces);
+        settle_bounces(b, m, p, bounces);
         if (b.walls) walls<kMaterial, false>(b, m, p, one);
     };
     if (p.material)

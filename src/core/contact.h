@@ -51,6 +51,7 @@ struct ContactParams {
     double wall_e = 0.0, wall_mu = 0.0; // the window's walls
     double h = 0.0;                     // the step, s (a bounce off a wall mirrors its depth)
     const double* start = nullptr;      // with material: 2 per body in grid order, centres before the passes
+    std::uint8_t* at_wall = nullptr;    // with material: 1 per body in grid order, set when a wall acted on it
     /// Per body in grid order; empty when every e and μ is 0 (the pass then does less work).
     const std::vector<Material>* material = nullptr;
 };

@@ -175,6 +175,8 @@ void Solver::solve_contact_velocities() {
     if (contact_.material) {
         start_.resize(2 * size());
         contact_.start = start_.data();
+        at_wall_.assign(size(), 0);
+        contact_.at_wall = at_wall_.data();
     }
     parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {

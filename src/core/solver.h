@@ -86,6 +86,7 @@ private:
     RelaxBodies bodies_;
     std::vector<Motion> motion_;                 // velocity pass: per body in grid order
     std::vector<double> start_;                  // velocity pass: centres before the position passes, grid order
+    std::vector<std::uint8_t> at_wall_;          // velocity pass: a wall acted on the body this step, grid order
     std::vector<std::vector<BodyPair>> bounces_; // velocity pass: the pairs that bounced, per task
     std::vector<Material> material_;             // per particle id; empty when every e and μ is 0
     std::vector<Material> material_k_;           // material_ in grid order, for the pass
