@@ -89,7 +89,8 @@ std::vector<std::string> describe(const Scene& s) {
                           "are not used)");
         else
             out.push_back(fmt::format("contacts: response velocity; restitution {} (walls {:g}, below {:g} m/s none), "
-                                      "friction {} (walls {:g}); pairs take the max e and the geometric mean of mu",
+                                      "friction {} (walls {:g}); each contact, with a circle or a wall, takes the "
+                                      "max e and the geometric mean of mu of its two sides",
                                       span(e_lo, e_hi), c->wall_restitution, c->restitution_threshold,
                                       span(mu_lo, mu_hi), c->wall_friction));
     } else {
