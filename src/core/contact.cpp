@@ -123,17 +123,15 @@ inline bool contact_wall(Body& c, Motion& v, double gap, double gap_before, doub
     if constexpr (kMaterial)
         if (!touching && !(gap_before < 0.0 && is_bounce(an, e, threshold))) return false;
     const double dvn = normal_change(vn, an, e, threshold);
+    v.vx += dvn * nx, v.vy += dvn * ny;
     if (is_bounce(an, e, threshold) && h > 0.0) {
         const double predicted_gap = gap - (vn - an) * h; // before the position passes moved it by (v − ṽ)h
         if (predicted_gap < 0.0) c.x -= e * predicted_gap * nx, c.y -= e * predicted_gap * ny;
-    }
-    v.vx += dvn * nx, v.vy += dvn * ny;
-    // A bounce off a wall is a collision of its own, as a pair's is: ṽ takes the impulse
-    // −(1 + e)ṽₙ, so the pairs met after it, and the bounce settling (which leaves a circle with
-    // ṽ and its cluster's push), keep it. Without this the settling took the wall's bounce back
-    // and the second wall pass made it again from the stale ṽ: 20 elastic balls in a column
-    // went from 2.4 kJ to 190 kJ in 10 s, and pile_5k with e = 1 rose 13 % above its start.
-    if (is_bounce(an, e, threshold) && h > 0.0) {
+        // A bounce off a wall is a collision of its own, as a pair's is: ṽ takes the impulse
+        // −(1 + e)ṽₙ, so the pairs met after it, and the bounce settling (which leaves a circle
+        // with ṽ and its cluster's push), keep it. Without this the settling took the wall's
+        // bounce back and the second wall pass made it again from the stale ṽ: 20 elastic balls
+        // in a column went from 2.4 kJ to 190 kJ in 10 s, and pile_5k at e = 1 rose 13 %.
         const double da = -(1.0 + e) * an;
         v.ax += da * nx, v.ay += da * ny;
     }
@@ -203,28 +201,23 @@ void pairs_in_row(const UniformGrid& g, const RelaxBodies& b, std::vector<Motion
     }
 }
 
-// Within kContactTolerance of one of the window's walls.
-inline bool touches_wall(const RelaxBodies& b, const Body& c) {
-    const double t = c.r * kContactTolerance;
-    return c.x - c.r < t || b.width - c.r - c.x < t || c.y - c.r < t || b.height - c.r - c.y < t;
-}
-
 // After the pass, the pairs that bounced: one pass over several contacts of one circle (the
 // cue ball meeting two balls at once) takes each push back along its own normal and so passes
 // part of it on to the circle's other contacts. What is left of the push, p = v − ṽ, is taken
 // back as a whole: every circle of a cluster of bounced pairs (connected through them) leaves
 // with the cluster's common push, the mean of p weighted by 1/w (Σ m p / Σ m for the mass
-// split), so momentum is kept; a cluster holding a static circle leaves with that circle's
-// push, 0, and so does one with a circle a wall acted on in this step or touching one now (a
-// wall is static too: it takes momentum, and its contact sets the circle's normal velocity
-// outright, so a common push would carry what it refused or overrode: 20 elastic balls in a
-// column rose 46 J above their 2.4 kJ start in 10 s with that push, and 140 in a box 114 J in
-// 4 s counting only the circles touching a wall at the end; neither rises now). That is the limit of sweeps that each set a pair's relative push to 0 (each such
-// sweep keeps Σ p/w, and the limit has the same p across every bounced pair), reached at once:
-// sweeps leave about a quarter for three balls at 60°, but converge slowly on the hundreds of
-// bounces of a dense elastic pile, where 64 sweeps left up to 0.7 % of a pair's speed.
-// Sorted first: the same clusters and sums for any thread count.
-void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::vector<BodyPair>& bounces) {
+// split), so momentum is kept. That is the limit of sweeps that each set a pair's relative
+// push to 0 (each keeps Σ p/w, and the limit has one p across the cluster), reached at once:
+// such sweeps leave about a quarter for three balls at 60°, but converge slowly on the
+// hundreds of bounces of a dense elastic pile, where 64 left up to 0.7 % of a pair's speed.
+// A cluster holding a static circle leaves with that circle's push, 0, and so does one with a
+// circle a wall acted on in this step (the first wall pass): a wall is static too, and its
+// contact sets the circle's normal velocity outright, so a common push would carry what it
+// refused or overrode (20 elastic balls in a column rose 46 J above their 2.4 kJ start in
+// 10 s with it, 140 in a box 114 J in 4 s counting only the circles touching a wall at the
+// end; neither rises now). Sorted first: the same clusters and sums for any thread count.
+void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
+                    std::vector<BodyPair>& bounces) {
     if (bounces.empty()) return;
     std::sort(bounces.begin(), bounces.end());
     std::vector<std::uint32_t> bodies;
@@ -262,7 +255,7 @@ void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, const ContactP
             s = {px, py, 1.0, true};
             continue;
         }
-        if (b.walls && (p.at_wall[bodies[k]] || touches_wall(b, b.body[bodies[k]]))) { // a wall is a static body
+        if (b.walls && p.at_wall[bodies[k]]) { // a wall is a static body
             s = {0.0, 0.0, 1.0, true};
             continue;
         }

@@ -17,7 +17,7 @@
 // moved it apart; and after the pass, what is left of the push in the bounced pairs (the part
 // one pass hands on between a circle's contacts) is taken back: each cluster of bounced pairs
 // leaves with one common push, its momentum-weighted mean (0 when it holds a static circle or
-// touches a wall), so the pairs leave with ṽ's relative velocities and momentum is kept. A
+// one a wall acted on), so the pairs leave with ṽ's relative velocities and momentum is kept. A
 // bounce off a wall gives ṽ its impulse as well.
 #include <cstdint>
 #include <vector>
