@@ -240,7 +240,8 @@ void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, const ContactP
         const std::size_t ri = find(local(q.i)), rj = find(local(q.j));
         if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
     }
-    // Each cluster's common push: Σ p/w over Σ 1/w, or a static circle's push.
+    // Each cluster's common push: Σ p/w over Σ 1/w, or 0 when a static circle or a wall holds it
+    // (a static circle's push is 0: it never moves, and the pass gives it no share).
     struct Sum {
         double px = 0.0, py = 0.0, weight = 0.0;
         bool pinned = false;
@@ -248,18 +249,14 @@ void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, const ContactP
     std::vector<Sum> sum(n);
     for (std::size_t k = 0; k < n; ++k) {
         const Motion& v = m[bodies[k]];
-        const double w = b.body[bodies[k]].w, px = v.vx - v.ax, py = v.vy - v.ay;
+        const double w = b.body[bodies[k]].w;
         Sum& s = sum[find(k)];
         if (s.pinned) continue;
-        if (!(w > 0.0)) {
-            s = {px, py, 1.0, true};
-            continue;
-        }
-        if (b.walls && p.at_wall[bodies[k]]) { // a wall is a static body
+        if (!(w > 0.0) || (b.walls && p.at_wall[bodies[k]])) {
             s = {0.0, 0.0, 1.0, true};
             continue;
         }
-        s.px += px / w, s.py += py / w, s.weight += 1.0 / w;
+        s.px += (v.vx - v.ax) / w, s.py += (v.vy - v.ay) / w, s.weight += 1.0 / w;
     }
     for (std::size_t k = 0; k < n; ++k) {
         Motion& v = m[bodies[k]];
