@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include "constants.h"
@@ -145,35 +146,59 @@ inline bool contact_wall(Body& c, Motion& v, double gap, double gap_before, doub
     return true;
 }
 
+// One circle against the four walls; returns whether any acted on it.
+template <bool kMaterial, bool kFriction>
+bool circle_walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::size_t k) {
+    Body& c = b.body[k];
+    double e = p.wall_e, mu = p.wall_mu;
+    if constexpr (kMaterial) {
+        e = std::max(e, (*p.material)[k].e);
+        mu = kFriction ? std::sqrt(mu * (*p.material)[k].mu) : 0.0;
+    }
+    const double h = kFriction ? p.h : 0.0; // positions mirrored in the first wall pass only
+    // Gaps before the position passes (a bounce off a wall the passes moved it away from);
+    // without material there is no bounce, and they are not looked at.
+    double before[4] = {0.0, 0.0, 0.0, 0.0};
+    if constexpr (kMaterial) {
+        const double sx = p.start[2 * k], sy = p.start[2 * k + 1];
+        before[0] = sx - c.r, before[1] = b.width - c.r - sx;
+        before[2] = sy - c.r, before[3] = b.height - c.r - sy;
+    }
+    bool met = contact_wall<kMaterial>(c, m[k], c.x - c.r, before[0], 1.0, 0.0, e, mu, p.threshold, h);
+    met |= contact_wall<kMaterial>(c, m[k], b.width - c.r - c.x, before[1], -1.0, 0.0, e, mu, p.threshold, h);
+    met |= contact_wall<kMaterial>(c, m[k], c.y - c.r, before[2], 0.0, 1.0, e, mu, p.threshold, h);
+    met |= contact_wall<kMaterial>(c, m[k], b.height - c.r - c.y, before[3], 0.0, -1.0, e, mu, p.threshold, h);
+    return met;
+}
+
 // kMaterial: restitution and friction as given; the second wall pass (after the pairs) runs
 // with kFriction false, since the wall's load was already used for friction (and the bounce's
-// position mirrored) in the first.
+// position mirrored) in the first. Without material only the circles the clamp left touching
+// a wall (b.touching_wall) can meet one, and only they are visited: the same result, bit for bit.
 template <bool kMaterial, bool kFriction = kMaterial>
 void walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, ThreadPool& pool) {
+    if constexpr (!kMaterial) {
+        // Eight flags at a time: a word of zeros (nearly all of them) is passed over at once.
+        const std::size_t n = b.size(), words = n / 8;
+        const std::uint8_t* flag = b.touching_wall.data();
+        for (std::size_t w = 0; w < words; ++w) {
+            std::uint64_t bits;
+            std::memcpy(&bits, flag + 8 * w, 8);
+            if (bits == 0) continue;
+            for (std::size_t k = 8 * w; k < 8 * w + 8; ++k)
+                if (flag[k]) circle_walls<false, false>(b, m, p, k);
+        }
+        for (std::size_t k = 8 * words; k < n; ++k)
+            if (flag[k]) circle_walls<false, false>(b, m, p, k);
+        return;
+    }
     const std::size_t n = b.size();
     const std::size_t tasks = std::min<std::size_t>(std::max<std::size_t>(1, n / kChunkGrain), pool.threads());
     pool.run(tasks, [&](std::size_t t) {
-        for (std::size_t k = t * n / tasks; k < (t + 1) * n / tasks; ++k) {
-            Body& c = b.body[k];
-            if (c.w <= 0.0) continue;
-            double e = p.wall_e, mu = p.wall_mu;
-            if constexpr (kMaterial) {
-                e = std::max(e, (*p.material)[k].e);
-                mu = kFriction ? std::sqrt(mu * (*p.material)[k].mu) : 0.0;
-            }
-            const double h = kFriction ? p.h : 0.0; // positions mirrored in the first wall pass only
-            // Gaps before the position passes (a bounce off a wall the passes moved it away from);
-            // without material there is no bounce, and they are not looked at.
-            double before[4] = {0.0, 0.0, 0.0, 0.0};
-            if constexpr (kMaterial) {
-                const double sx = p.start[2 * k], sy = p.start[2 * k + 1];
-                before[0] = sx - c.r, before[1] = b.width - c.r - sx;
-                before[2] = sy - c.r, before[3] = b.height - c.r - sy;
-            }
-            bool met = contact_wall<kMaterial>(c, m[k], c.x - c.r, before[0], 1.0, 0.0, e, mu, p.threshold, h);
-            met |= contact_wall<kMaterial>(c, m[k], b.width - c.r - c.x, before[1], -1.0, 0.0, e, mu, p.threshold, h);
-            met |= contact_wall<kMaterial>(c, m[k], c.y - c.r, before[2], 0.0, 1.0, e, mu, p.threshold, h);
-            met |= contact_wall<kMaterial>(c, m[k], b.height - c.r - c.y, before[3], 0.0, -1.0, e, mu, p.threshold, h);
+        const std::size_t end = (t + 1) * n / tasks; // held: the flag's byte store may alias n
+        for (std::size_t k = t * n / tasks; k < end; ++k) {
+            if (b.body[k].w <= 0.0) continue;
+            const bool met = circle_walls<kMaterial, kFriction>(b, m, p, k);
             if constexpr (kMaterial && kFriction) p.at_wall[k] = met;
         }
     });

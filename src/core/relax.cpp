@@ -241,20 +241,28 @@ void relax_pass_all_pairs(RelaxMode mode, RelaxBodies& b) {
 void clamp_to_window(RelaxBodies& b, double width, double height, ThreadPool& pool) {
     const std::size_t n = b.size();
     const std::size_t tasks = std::min<std::size_t>(std::max<std::size_t>(1, n / kChunkGrain), pool.threads());
-    pool.run(tasks, [&](std::size_t t) {
-        for (std::size_t k = t * n / tasks; k < (t + 1) * n / tasks; ++k) {
-            Body& c = b.body[k];
+    b.touching_wall.resize(n);
+    Body* const body = b.body.data();
+    std::uint8_t* const touching = b.touching_wall.data();
+    pool.run(tasks, [=](std::size_t t) {
+        // Bounds and pointers held in locals: the byte stores below may alias anything, and would
+        // otherwise make the compiler reload them (and divide again) on every circle.
+        const std::size_t end = (t + 1) * n / tasks;
+        for (std::size_t k = t * n / tasks; k < end; ++k) {
+            Body& c = body[k];
+            touching[k] = 0;
             if (c.w <= 0.0) continue; // static circles never move
             if (2.0 * c.r > width || 2.0 * c.r > height) [[unlikely]] {
                 c.x = 2.0 * c.r > width ? 0.5 * width : std::clamp(c.x, c.r, width - c.r);
                 c.y = 2.0 * c.r > height ? 0.5 * height : std::clamp(c.y, c.r, height - c.r);
-                continue;
+            } else {
+                const double hi_x = width - c.r, hi_y = height - c.r;
+                c.x = c.x > c.r ? c.x : c.r;
+                c.y = c.y > c.r ? c.y : c.r;
+                c.x = c.x < hi_x ? c.x : hi_x;
+                c.y = c.y < hi_y ? c.y : hi_y;
             }
-            const double hi_x = width - c.r, hi_y = height - c.r;
-            c.x = c.x > c.r ? c.x : c.r;
-            c.y = c.y > c.r ? c.y : c.r;
-            c.x = c.x < hi_x ? c.x : hi_x;
-            c.y = c.y < hi_y ? c.y : hi_y;
+            touching[k] = touches_wall(c, width, height, kContactTolerance);
         }
     });
 }

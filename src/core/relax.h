@@ -33,8 +33,19 @@ struct RelaxBodies {
     // The window walls as Gauss–Seidel's pairs see them (see relax_pass); none when not set.
     bool walls = false;
     double width = 0.0, height = 0.0;
+    // 1 for each moving circle the last clamp left touching a wall (see touches_wall): the
+    // velocity pass's walls visit only these when no contact has restitution or friction (a
+    // pile's walls touch a few hundred of its circles).
+    std::vector<std::uint8_t> touching_wall;
     std::size_t size() const { return body.size(); }
 };
+
+/// A circle within the contact tolerance of a wall: one of its gaps to the window's four walls
+/// below r·kContactTolerance, each computed as the velocity pass's walls compute it.
+inline bool touches_wall(const Body& c, double width, double height, double tolerance) {
+    const double touch = c.r * tolerance;
+    return (c.x - c.r < touch) | (width - c.r - c.x < touch) | (c.y - c.r < touch) | (height - c.r - c.y < touch);
+}
 
 /// Direction to separate two circles whose centres coincide: a fixed pseudo-random unit vector
 /// for the pair (lo, hi) of ids, pointing from lo to hi. Never NaN, the same on every run.
@@ -55,7 +66,8 @@ void relax_pass(RelaxMode mode, const UniformGrid& grid, RelaxBodies& b, ThreadP
 void relax_pass_all_pairs(RelaxMode mode, RelaxBodies& b);
 
 /// Keep each moving circle inside [0, width] × [0, height]: its centre in [r, size - r], or at
-/// the middle where the circle is wider than the window.
+/// the middle where the circle is wider than the window. Lists the circles it leaves touching a
+/// wall in b.touching_wall.
 void clamp_to_window(RelaxBodies& b, double width, double height, ThreadPool& pool);
 
 /// Overlap statistics over every pair the grid finds (each pair once), leaving out pairs of
