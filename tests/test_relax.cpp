@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "contact.h"
 #include "grid.h"
 #include "relax.h"
 #include "rng.h"
@@ -206,6 +207,79 @@ TEST(Relax, ThreadCountDoesNotChangeResults) {
         for (std::size_t k = 0; k < sorted.size(); ++k) {
             ASSERT_EQ(out[0].body[k].x, out[1].body[k].x);
             ASSERT_EQ(out[0].body[k].y, out[2].body[k].y);
+        }
+    }
+}
+
+// The velocity pass over the pairs the last Gauss–Seidel pass listed (kContactListMargin) gives
+// the grid walk's result bit for bit, when no pair closes by more than the margin after the
+// pass visits it: here a jittered hexagonal pile, its circles overlapping by up to 2 % of the
+// radii, moving at up to 1 m/s, some outside the floor, on 1 and 3 threads, with and without
+// restitution and friction.
+TEST(Contact, ListedPairsGiveTheGridWalksResult) {
+    Rng rng(21);
+    RelaxBodies pile;
+    pile.walls = true;
+    pile.width = 40.0;
+    pile.height = 30.0;
+    const double r = 0.5, row = r * std::sqrt(3.0);
+    for (int y = 0; y < 30; ++y)
+        for (int x = 0; x < 38; ++x) {
+            const double cx = 0.5 + r * (y % 2) + 2.0 * r * x, cy = 0.45 + row * y;
+            pile.body.push_back({cx + rng.uniform(-0.01, 0.01), cy + rng.uniform(-0.01, 0.01),
+                                 r * rng.uniform(0.99, 1.01), 1.0 / rng.uniform(0.5, 2.0)});
+            pile.id.push_back(static_cast<std::uint32_t>(pile.id.size()));
+        }
+    const std::size_t n = pile.size();
+    UniformGrid grid;
+    const RelaxBodies sorted = in_grid_order(pile, grid, 2.0 * 1.01 * r);
+    std::vector<Motion> moving(n);
+    for (Motion& v : moving) {
+        v.ax = rng.uniform(-1.0, 1.0), v.ay = rng.uniform(-1.0, 1.0);
+        v.vx = v.ax, v.vy = v.ay;
+    }
+    std::vector<double> start(2 * n);
+    for (std::size_t k = 0; k < n; ++k) start[2 * k] = sorted.body[k].x, start[2 * k + 1] = sorted.body[k].y;
+    std::vector<Material> material(n);
+    for (Material& m : material) m = {rng.uniform() < 0.5 ? 0.6 : 0.0, rng.uniform() < 0.5 ? 0.3 : 0.0};
+    for (bool with_material : {false, true}) {
+        struct Result {
+            RelaxBodies b;
+            std::vector<Motion> m;
+        };
+        auto run = [&](bool listed, unsigned threads) {
+            ThreadPool pool(threads);
+            Result out{sorted, moving};
+            ContactLists lists;
+            std::vector<std::uint8_t> at_wall(n, 0);
+            ContactParams p;
+            p.threshold = 0.1; // a third of these contacts bounce
+            p.h = 1.0 / 480.0;
+            if (with_material) p.material = &material, p.start = start.data(), p.at_wall = at_wall.data();
+            relax_pass(RelaxMode::gauss_seidel, grid, out.b, pool, listed ? &lists : nullptr);
+            clamp_to_window(out.b, pile.width, pile.height, pool);
+            for (std::size_t k = 0; k < n; ++k) // the push's speed, as the Solver adds it
+                out.m[k].vx += (out.b.body[k].x - start[2 * k]) / p.h,
+                    out.m[k].vy += (out.b.body[k].y - start[2 * k + 1]) / p.h;
+            std::vector<std::vector<BodyPair>> bounces;
+            velocity_pass(grid, listed ? &lists : nullptr, out.b, out.m, p, bounces, pool);
+            if (listed) {
+                std::size_t listed_pairs = 0;
+                for (const auto& list : lists.parity[0]) listed_pairs += list.size();
+                for (const auto& list : lists.parity[1]) listed_pairs += list.size();
+                EXPECT_GT(listed_pairs, 2u * n); // a real test: the pile's contacts are listed (3 a circle inside)
+            }
+            return out;
+        };
+        const Result walk = run(false, 1);
+        for (unsigned threads : {1u, 3u}) {
+            const Result list = run(true, threads);
+            for (std::size_t k = 0; k < n; ++k) {
+                ASSERT_EQ(list.b.body[k].x, walk.b.body[k].x) << k;
+                ASSERT_EQ(list.b.body[k].y, walk.b.body[k].y) << k;
+                ASSERT_EQ(list.m[k].vx, walk.m[k].vx) << "material " << with_material << ", body " << k;
+                ASSERT_EQ(list.m[k].vy, walk.m[k].vy) << "material " << with_material << ", body " << k;
+            }
         }
     }
 }

@@ -293,10 +293,20 @@ void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, const ContactP
 }
 
 template <bool kMaterial>
-void pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
-          std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool) {
+void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std::vector<Motion>& m,
+          const ContactParams& p, std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool) {
     if (b.walls) walls<kMaterial>(b, m, p, pool);
     for (int parity = 0; parity < 2; ++parity) {
+        if (listed) { // the pairs the position pass listed, in its order
+            const std::vector<std::vector<BodyPair>>& lists = listed->parity[parity];
+            if constexpr (kMaterial)
+                if (bounces.size() < lists.size()) bounces.resize(lists.size());
+            pool.run(lists.size(), [&](std::size_t t) {
+                for (const BodyPair& q : lists[t])
+                    contact_pair<kMaterial>(b, m, p, q.i, q.j, kMaterial ? &bounces[t] : nullptr);
+            });
+            continue;
+        }
         const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
         if constexpr (kMaterial)
             if (bounces.size() < blocks.size() / 2) bounces.resize(blocks.size() / 2);
@@ -318,12 +328,12 @@ void pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const Co
 
 } // namespace
 
-void velocity_pass(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
-                   std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool) {
+void velocity_pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std::vector<Motion>& m,
+                   const ContactParams& p, std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool) {
     if (p.material)
-        pass<true>(g, b, m, p, bounces, pool);
+        pass<true>(g, listed, b, m, p, bounces, pool);
     else
-        pass<false>(g, b, m, p, bounces, pool);
+        pass<false>(g, listed, b, m, p, bounces, pool);
 }
 
 void velocity_pass_all_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, bool circles) {

@@ -35,12 +35,6 @@ struct alignas(32) Motion {
 };
 static_assert(sizeof(Motion) == 32 && alignof(Motion) == 32);
 
-/// Two bodies by their index in grid order, i < j.
-struct BodyPair {
-    std::uint32_t i, j;
-    auto operator<=>(const BodyPair&) const = default;
-};
-
 /// Restitution e (0–1) and friction μ of one circle.
 struct Material {
     double e = 0.0, mu = 0.0;
@@ -57,11 +51,13 @@ struct ContactParams {
 };
 
 /// The velocity pass over the contacts the grid finds (bodies and motion in the grid's order),
-/// walls first and last when b.walls is set (a bounce off a wall also moves the circle). Deterministic for any thread
-/// count, in the Gauss–Seidel relaxation's order (even rows, then odd rows).
+/// walls first and last when b.walls is set (a bounce off a wall also moves the circle).
+/// Deterministic for any thread count, in the Gauss–Seidel relaxation's order (even rows, then
+/// odd rows). With `listed`, the pairs the last Gauss–Seidel pass listed are the candidates
+/// (the same order; see kContactListMargin); without, the grid is walked again.
 /// `bounces` is scratch space (one list per task) for the pairs that bounced.
-void velocity_pass(const UniformGrid& grid, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
-                   std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool);
+void velocity_pass(const UniformGrid& grid, const ContactLists* listed, RelaxBodies& b, std::vector<Motion>& m,
+                   const ContactParams& p, std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool);
 
 /// The same over all pairs i < j in index order (the all-pairs broad phase); with `circles`
 /// false, the walls only.

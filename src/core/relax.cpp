@@ -147,16 +147,24 @@ void jacobi_rows(const UniformGrid& g, RelaxBodies& b, int row0, int row1) {
 // Both circles of a pair move at once, so the next pair sees where they went: in a dense
 // pile that settles far better than summing a circle's corrections first (measured on
 // pile_5k: 89 J of residual kinetic energy at 10 s against 5100 J).
-void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy) {
+// kList: each pair closer than (r₁ + r₂)(1 + kContactTolerance + kContactListMargin) goes on
+// `listed`, in this order, for the velocity pass.
+template <bool kList>
+void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<BodyPair>* listed) {
     const auto start = g.cell_start();
     const int nx = g.nx(), ny = g.ny();
     auto visit = [&](std::size_t i, std::size_t j) {
         Body& p = b.body[i];
         Body& q = b.body[j];
-        const double ex = q.x - p.x, ey = q.y - p.y, reach = p.r + q.r;
+        const double ex = q.x - p.x, ey = q.y - p.y, reach = p.r + q.r, e2 = ex * ex + ey * ey;
+        if constexpr (kList) {
+            const double near = reach * (1.0 + kContactTolerance + kContactListMargin);
+            if (!(e2 < near * near)) return;
+            listed->push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+        }
         // A miss leaves the chain of dependent pairs (the mask below would keep it in it);
         // measured 40 against 65 ns per circle per pass on a settled pile.
-        if (!(ex * ex + ey * ey < reach * reach)) return;
+        if (!(e2 < reach * reach)) return;
         double dx, dy, f;
         if (!masked_factor(p, q, dx, dy, f)) { // coincident centres: the exact, rare path
             push_pair(b, i, j);
@@ -189,7 +197,7 @@ void coincident_direction(std::uint32_t lo, std::uint32_t hi, double& ux, double
     uy = std::sin(angle);
 }
 
-void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool& pool) {
+void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool& pool, ContactLists* listed) {
     if (mode == RelaxMode::jacobi) {
         const std::vector<int> blocks = row_blocks(g, 0, 1, pool);
         b.dx.resize(b.size());
@@ -208,8 +216,22 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
     // Even rows, then odd rows: rows of one parity touch disjoint row pairs (y, y+1).
     for (int parity = 0; parity < 2; ++parity) {
         const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
+        if (!listed) {
+            pool.run(blocks.size() / 2, [&](std::size_t t) {
+                for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) gauss_seidel_row<false>(g, b, y, nullptr);
+            });
+            continue;
+        }
+        std::vector<std::vector<BodyPair>>& lists = listed->parity[parity];
+        lists.resize(blocks.size() / 2);
         pool.run(blocks.size() / 2, [&](std::size_t t) {
-            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) gauss_seidel_row(g, b, y);
+            // Filled on this thread's stack and moved back: the lists' own records share cache
+            // lines between tasks, and a push_back to each would bounce them between cores
+            // (pile_5k, 2 threads: 1.09x the time of the grid's walk that way, 0.98x this way).
+            std::vector<BodyPair> list = std::move(lists[t]);
+            list.clear();
+            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) gauss_seidel_row<true>(g, b, y, &list);
+            lists[t] = std::move(list);
         });
     }
 }

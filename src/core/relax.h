@@ -25,6 +25,18 @@ struct alignas(32) Body {
 };
 static_assert(sizeof(Body) == 32 && alignof(Body) == 32);
 
+/// Two bodies by their index in grid order, i < j.
+struct BodyPair {
+    std::uint32_t i, j;
+    auto operator<=>(const BodyPair&) const = default;
+};
+
+/// The pairs a Gauss–Seidel pass found near contact (kContactListMargin), in the pass's order:
+/// per parity (even rows, then odd rows), one list per task of that stage.
+struct ContactLists {
+    std::vector<std::vector<BodyPair>> parity[2];
+};
+
 /// Circles in grid order, with their particle ids (for the coincident-centre direction).
 struct RelaxBodies {
     std::vector<Body> body;
@@ -60,14 +72,16 @@ void coincident_direction(std::uint32_t lo, std::uint32_t hi, double& ux, double
 /// against it takes none of the correction that points into it (without this, a heavy circle
 /// on a light one on the floor sinks into it: the light one takes 1000/1001 of each push and
 /// the clamp moves it back). Jacobi, the slides' method, clamps only after the pass.
-void relax_pass(RelaxMode mode, const UniformGrid& grid, RelaxBodies& b, ThreadPool& pool);
+/// With `listed` (Gauss–Seidel only), the pass also lists the pairs it finds near contact.
+void relax_pass(RelaxMode mode, const UniformGrid& grid, RelaxBodies& b, ThreadPool& pool,
+                ContactLists* listed = nullptr);
 
 /// The O(N²) oracle: the same pass over all pairs i < j in index order.
 void relax_pass_all_pairs(RelaxMode mode, RelaxBodies& b);
 
 /// Keep each moving circle inside [0, width] × [0, height]: its centre in [r, size - r], or at
-/// the middle where the circle is wider than the window. Lists the circles it leaves touching a
-/// wall in b.touching_wall.
+/// the middle where the circle is wider than the window. Flags the circles it leaves touching
+/// a wall in b.touching_wall.
 void clamp_to_window(RelaxBodies& b, double width, double height, ThreadPool& pool);
 
 /// Overlap statistics over every pair the grid finds (each pair once), leaving out pairs of

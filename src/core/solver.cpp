@@ -155,10 +155,13 @@ void Solver::resolve_collisions() {
 void Solver::relax_and_clamp(int passes) {
     const CollisionDef& c = *collisions_;
     const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
+    // The last Gauss–Seidel pass lists the pairs near contact for the velocity pass.
+    contacts_listed_ = grid && c.mode == RelaxMode::gauss_seidel && c.response == ContactResponse::velocity;
     for (int pass = 0; pass < passes; ++pass) {
         if (c.circles) {
             if (grid)
-                relax_pass(c.mode, grid_, bodies_, *pool_);
+                relax_pass(c.mode, grid_, bodies_, *pool_,
+                           contacts_listed_ && pass + 1 == passes ? &contacts_ : nullptr);
             else
                 relax_pass_all_pairs(c.mode, bodies_);
         }
@@ -199,7 +202,7 @@ void Solver::solve_contact_velocities() {
         }
     });
     if (collisions_->circles && collisions_->broad_phase == BroadPhase::grid)
-        velocity_pass(grid_, bodies_, motion_, contact_, bounces_, *pool_);
+        velocity_pass(grid_, contacts_listed_ ? &contacts_ : nullptr, bodies_, motion_, contact_, bounces_, *pool_);
     else
         velocity_pass_all_pairs(bodies_, motion_, contact_, collisions_->circles);
 }

@@ -84,6 +84,8 @@ private:
     std::unique_ptr<ThreadPool> pool_;
     UniformGrid grid_;
     RelaxBodies bodies_;
+    ContactLists contacts_;                      // velocity pass: the pairs the last Gauss–Seidel pass listed
+    bool contacts_listed_ = false;               // this step's relaxation filled contacts_
     std::vector<Motion> motion_;                 // velocity pass: per body in grid order
     std::vector<double> start_;                  // velocity pass: centres before the position passes, grid order
     std::vector<std::uint8_t> at_wall_;          // velocity pass: a wall acted on the body this step, grid order
