@@ -148,19 +148,26 @@ void jacobi_rows(const UniformGrid& g, RelaxBodies& b, int row0, int row1) {
 // pile that settles far better than summing a circle's corrections first (measured on
 // pile_5k: 89 J of residual kinetic energy at 10 s against 5100 J).
 // kList: each pair closer than (r₁ + r₂)(1 + kContactTolerance + kContactListMargin) goes on
-// `listed`, in this order, for the velocity pass.
+// `listed`, in this order, for the velocity pass. `listed` is used as a buffer: its first
+// `count` pairs are the list, and it grows before each circle to hold all of the circle's
+// candidates, so that every candidate is written and the count steps by the test, with no
+// branch and no capacity check on the chain of pairs (against a push_back, medians of 8
+// alternating runs of pile_20k, 200 frames, 1 thread: 0.96x the time).
 template <bool kList>
-void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<BodyPair>* listed) {
+void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<BodyPair>* listed, std::size_t* count) {
     const auto start = g.cell_start();
     const int nx = g.nx(), ny = g.ny();
+    BodyPair* out = nullptr;
+    std::size_t n = 0;
+    if constexpr (kList) out = listed->data(), n = *count;
     auto visit = [&](std::size_t i, std::size_t j) {
         Body& p = b.body[i];
         Body& q = b.body[j];
         const double ex = q.x - p.x, ey = q.y - p.y, reach = p.r + q.r, e2 = ex * ex + ey * ey;
         if constexpr (kList) {
             const double near = reach * (1.0 + kContactTolerance + kContactListMargin);
-            if (!(e2 < near * near)) return;
-            listed->push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+            out[n] = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)};
+            n += e2 < near * near;
         }
         // A miss leaves the chain of dependent pairs (the mask below would keep it in it);
         // measured 40 against 65 ns per circle per pass on a settled pile.
@@ -177,15 +184,24 @@ void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<
         for (std::size_t i = start[c]; i < start[c + 1]; ++i) {
             // The rest of this cell and the next one in the row are contiguous.
             const std::size_t same_hi = start[c + (cx + 1 < nx ? 2 : 1)];
-            for (std::size_t j = i + 1; j < same_hi; ++j) visit(i, j);
+            std::size_t lo = 0, hi = 0;
             if (cy + 1 < ny) {
                 const std::size_t row = static_cast<std::size_t>(cy + 1) * nx;
-                const std::size_t lo = start[row + std::max(cx - 1, 0)];
-                const std::size_t hi = start[row + std::min(cx + 1, nx - 1) + 1];
-                for (std::size_t j = lo; j < hi; ++j) visit(i, j);
+                lo = start[row + std::max(cx - 1, 0)];
+                hi = start[row + std::min(cx + 1, nx - 1) + 1];
             }
+            if constexpr (kList) {
+                const std::size_t need = n + (same_hi - i - 1) + (hi - lo);
+                if (need > listed->size()) [[unlikely]] {
+                    listed->resize(2 * need);
+                    out = listed->data();
+                }
+            }
+            for (std::size_t j = i + 1; j < same_hi; ++j) visit(i, j);
+            for (std::size_t j = lo; j < hi; ++j) visit(i, j);
         }
     }
+    if constexpr (kList) *count = n;
 }
 
 } // namespace
@@ -218,7 +234,8 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
         const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
         if (!listed) {
             pool.run(blocks.size() / 2, [&](std::size_t t) {
-                for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) gauss_seidel_row<false>(g, b, y, nullptr);
+                for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2)
+                    gauss_seidel_row<false>(g, b, y, nullptr, nullptr);
             });
             continue;
         }
@@ -226,11 +243,13 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
         lists.resize(blocks.size() / 2);
         pool.run(blocks.size() / 2, [&](std::size_t t) {
             // Filled on this thread's stack and moved back: the lists' own records share cache
-            // lines between tasks, and a push_back to each would bounce them between cores
+            // lines between tasks, and writing to each would bounce them between cores
             // (pile_5k, 2 threads: 1.09x the time of the grid's walk that way, 0.98x this way).
             std::vector<BodyPair> list = std::move(lists[t]);
-            list.clear();
-            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) gauss_seidel_row<true>(g, b, y, &list);
+            list.resize(list.capacity()); // a buffer again (see gauss_seidel_row)
+            std::size_t count = 0;
+            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) gauss_seidel_row<true>(g, b, y, &list, &count);
+            list.resize(count);
             lists[t] = std::move(list);
         });
     }
