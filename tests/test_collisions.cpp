@@ -189,6 +189,24 @@ TEST(HardCases, CircleLargerThanWindowStaysFinite) {
     EXPECT_EQ(w.positions()[1], 2.0);
 }
 
+// A run with contacts that blows up stops as one without: the velocity pass's write-back
+// checks the centres it writes (with no window to hold the circle, the spring past its
+// stability limit throws it out to 1e150 m within the run).
+TEST(HardCases, RunawayWithContactsStops) {
+    Scene s = shipped("hard_stiff_spring.toml");
+    s.h = 2.01 / 99.0;
+    CollisionDef c;
+    c.window = false;
+    s.collisions = c;
+    try {
+        run_scene(s, {});
+        ADD_FAILURE() << "the run did not stop";
+    } catch (const RunError& e) {
+        EXPECT_NE(std::string(e.what()).find("particle 0 has a non-finite or runaway position"), std::string::npos)
+            << e.what();
+    }
+}
+
 // hard_stiff_spring.toml at hω = 1.98 stays bounded over 10⁴ steps; at 2.01 the run stops.
 TEST(HardCases, StiffSpringNearStabilityLimit) {
     Scene s = shipped("hard_stiff_spring.toml");

@@ -1,5 +1,6 @@
 #include "solver.h"
 
+#include <atomic>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -10,6 +11,11 @@
 #include "hash.h"
 
 namespace vbx {
+
+namespace {
+// NaN, infinite, or past kRunawayCoordinate: the state of a run that has blown up.
+inline bool is_runaway(double q) { return !(std::abs(q) < kRunawayCoordinate); }
+} // namespace
 
 // Split [0, n) into contiguous chunks for the pool; each index is handled by exactly one task,
 // so results do not depend on the count.
@@ -126,7 +132,8 @@ void Solver::acceleration(double t, std::span<const double> x, std::span<const d
 
 void Solver::step() {
     integrate();
-    if (collisions_) resolve_collisions();
+    finite_checked_ = false;
+    if (collisions_) resolve_collisions(); // the write-back checks what it writes
     check_finite();
 }
 
@@ -209,8 +216,11 @@ void Solver::solve_contact_velocities() {
 
 void Solver::scatter_with_velocities() {
     std::vector<double>* kept = kept_velocity();
+    std::atomic<bool> runaway{false};
     parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
+        bool any = false; // check_finite's test, on every centre as it is written
         for (std::size_t k = begin; k < end; ++k) {
+            any |= is_runaway(bodies_.body[k].x) | is_runaway(bodies_.body[k].y);
             const std::size_t i = bodies_.id[k];
             const Body& b = bodies_.body[k];
             const Motion& v = motion_[k];
@@ -224,8 +234,10 @@ void Solver::scatter_with_velocities() {
                 (*kept)[2 * i + 1] = v.vy;
             }
         }
+        if (any) runaway.store(true, std::memory_order_relaxed);
     });
     state_.positions_changed();
+    finite_checked_ = !runaway.load(std::memory_order_relaxed);
 }
 
 void Solver::gather(const std::uint32_t* order) {
@@ -264,8 +276,10 @@ OverlapStats Solver::overlap_stats() {
 
 void Solver::check_finite() {
     // A coordinate that is NaN, infinite, or far past any valid scene (scene coordinates are
-    // limited to 1e9 m) stops the run. Checked per chunk in parallel, named only when found.
-    auto runaway = [](double q) { return !(std::abs(q) < kRunawayCoordinate); };
+    // limited to 1e9 m) stops the run. Checked per chunk in parallel, named only when found;
+    // the velocity pass's write-back has checked every centre when it found none.
+    if (finite_checked_) return;
+    auto runaway = [](double q) { return is_runaway(q); };
     std::vector<std::uint8_t>& bad = chunk_bad_;
     bad.assign(pool_->threads(), 0);
     const std::size_t dof = state_.x.size(), tasks = bad.size();

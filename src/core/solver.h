@@ -78,6 +78,7 @@ private:
     std::vector<std::uint8_t> fixed_;
     std::vector<double> share_weight_;    // relaxation: 1 or 1/m, 0 for static circles
     std::vector<std::uint8_t> chunk_bad_; // check_finite: one flag a thread
+    bool finite_checked_ = false;         // this step's write-back found every centre finite
 
     std::optional<CollisionDef> collisions_;
     double width_, height_, max_diameter_ = 0.0;
