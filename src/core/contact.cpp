@@ -296,14 +296,27 @@ template <bool kMaterial>
 void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std::vector<Motion>& m,
           const ContactParams& p, std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool) {
     if (b.walls) walls<kMaterial>(b, m, p, pool);
+    // Task t's pairs, `visit(list of bounced pairs)`. With material, the bounced pairs are
+    // gathered in a vector on the task's own stack and moved back: the per-task vectors'
+    // records share cache lines, which a push_back to each would bounce between cores.
+    auto with_bounces = [&](std::size_t t, auto&& visit) {
+        if constexpr (kMaterial) {
+            std::vector<BodyPair> bounced = std::move(bounces[t]);
+            visit(&bounced);
+            bounces[t] = std::move(bounced);
+        } else {
+            visit(nullptr);
+        }
+    };
     for (int parity = 0; parity < 2; ++parity) {
         if (listed) { // the pairs the position pass listed, in its order
             const std::vector<std::vector<BodyPair>>& lists = listed->parity[parity];
             if constexpr (kMaterial)
                 if (bounces.size() < lists.size()) bounces.resize(lists.size());
             pool.run(lists.size(), [&](std::size_t t) {
-                for (const BodyPair& q : lists[t])
-                    contact_pair<kMaterial>(b, m, p, q.i, q.j, kMaterial ? &bounces[t] : nullptr);
+                with_bounces(t, [&](std::vector<BodyPair>* bounced) {
+                    for (const BodyPair& q : lists[t]) contact_pair<kMaterial>(b, m, p, q.i, q.j, bounced);
+                });
             });
             continue;
         }
@@ -311,8 +324,10 @@ void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std:
         if constexpr (kMaterial)
             if (bounces.size() < blocks.size() / 2) bounces.resize(blocks.size() / 2);
         pool.run(blocks.size() / 2, [&](std::size_t t) {
-            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2)
-                pairs_in_row<kMaterial>(g, b, m, p, y, kMaterial ? &bounces[t] : nullptr);
+            with_bounces(t, [&](std::vector<BodyPair>* bounced) {
+                for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2)
+                    pairs_in_row<kMaterial>(g, b, m, p, y, bounced);
+            });
         });
     }
     if constexpr (kMaterial) {
