@@ -315,7 +315,26 @@ void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std:
                 if (bounces.size() < lists.size()) bounces.resize(lists.size());
             pool.run(lists.size(), [&](std::size_t t) {
                 with_bounces(t, [&](std::vector<BodyPair>* bounced) {
-                    for (const BodyPair& q : lists[t]) contact_pair<kMaterial>(b, m, p, q.i, q.j, bounced);
+                    if constexpr (!kMaterial) {
+                        // The listed pairs still touching, picked out first without a branch
+                        // (in a dense pile a third or more end the position pass apart, a coin
+                        // flip that would sit on the chain of contacts), then solved.
+                        thread_local std::vector<BodyPair> touching;
+                        touching.resize(lists[t].size());
+                        std::size_t n = 0;
+                        for (const BodyPair& q : lists[t]) {
+                            const Body& P = b.body[q.i];
+                            const Body& Q = b.body[q.j];
+                            const double dx = Q.x - P.x, dy = Q.y - P.y;
+                            const double reach = (P.r + Q.r) * (1.0 + kContactTolerance);
+                            touching[n] = q;
+                            n += dx * dx + dy * dy < reach * reach;
+                        }
+                        for (std::size_t k = 0; k < n; ++k)
+                            contact_pair<false>(b, m, p, touching[k].i, touching[k].j, nullptr);
+                    } else {
+                        for (const BodyPair& q : lists[t]) contact_pair<kMaterial>(b, m, p, q.i, q.j, bounced);
+                    }
                 });
             });
             continue;
