@@ -41,6 +41,12 @@ inline double friction_change(double vt, double mu, double normal_change) {
     return std::clamp(-vt, -limit, limit);
 }
 
+// A pair's contact test: ‖d‖² against the square of (r₁ + r₂)(1 + kContactTolerance).
+inline bool in_contact(const Body& P, const Body& Q, double d2) {
+    const double reach = (P.r + Q.r) * (1.0 + kContactTolerance);
+    return d2 < reach * reach;
+}
+
 /// One pair: i and j in contact after the position passes get their normal (and, with
 /// material, tangential) relative velocity set. `Material` false: e = μ = 0 for every circle.
 template <bool kMaterial>
@@ -48,10 +54,10 @@ inline void contact_pair(const RelaxBodies& b, std::vector<Motion>& m, const Con
                          std::size_t j, std::vector<BodyPair>* bounces) {
     const Body& P = b.body[i];
     const Body& Q = b.body[j];
-    const double dx = Q.x - P.x, dy = Q.y - P.y, reach = (P.r + Q.r) * (1.0 + kContactTolerance);
+    const double dx = Q.x - P.x, dy = Q.y - P.y;
     const double d2 = dx * dx + dy * dy;
     const double wsum = P.w + Q.w;
-    const bool touching = d2 < reach * reach;
+    const bool touching = in_contact(P, Q, d2);
     if constexpr (kMaterial) {
         // Apart now but overlapping before the position passes: a later push in the pass moved
         // one of them on (the cue ball meeting two balls at once). A bounce is still a bounce.
@@ -292,6 +298,30 @@ void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, const ContactP
     bounces.clear();
 }
 
+// One task's listed pairs, in their order. Without material, the pairs still in contact are
+// picked out first without a branch (in a dense pile a third or more end the position pass
+// apart, a coin flip that would sit on the chain of contacts), then solved; with material a
+// pair apart now may still have bounced, and each is looked at in turn.
+template <bool kMaterial>
+void listed_pairs(const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
+                  const std::vector<BodyPair>& list, std::vector<BodyPair>* bounced) {
+    if constexpr (kMaterial) {
+        for (const BodyPair& q : list) contact_pair<true>(b, m, p, q.i, q.j, bounced);
+    } else {
+        thread_local std::vector<BodyPair> touching; // one a worker, as long as the longest list
+        touching.resize(list.size());
+        std::size_t n = 0;
+        for (const BodyPair& q : list) {
+            const Body& P = b.body[q.i];
+            const Body& Q = b.body[q.j];
+            const double dx = Q.x - P.x, dy = Q.y - P.y;
+            touching[n] = q;
+            n += in_contact(P, Q, dx * dx + dy * dy);
+        }
+        for (std::size_t k = 0; k < n; ++k) contact_pair<false>(b, m, p, touching[k].i, touching[k].j, nullptr);
+    }
+}
+
 template <bool kMaterial>
 void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std::vector<Motion>& m,
           const ContactParams& p, std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool) {
@@ -314,28 +344,8 @@ void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std:
             if constexpr (kMaterial)
                 if (bounces.size() < lists.size()) bounces.resize(lists.size());
             pool.run(lists.size(), [&](std::size_t t) {
-                with_bounces(t, [&](std::vector<BodyPair>* bounced) {
-                    if constexpr (!kMaterial) {
-                        // The listed pairs still touching, picked out first without a branch
-                        // (in a dense pile a third or more end the position pass apart, a coin
-                        // flip that would sit on the chain of contacts), then solved.
-                        thread_local std::vector<BodyPair> touching;
-                        touching.resize(lists[t].size());
-                        std::size_t n = 0;
-                        for (const BodyPair& q : lists[t]) {
-                            const Body& P = b.body[q.i];
-                            const Body& Q = b.body[q.j];
-                            const double dx = Q.x - P.x, dy = Q.y - P.y;
-                            const double reach = (P.r + Q.r) * (1.0 + kContactTolerance);
-                            touching[n] = q;
-                            n += dx * dx + dy * dy < reach * reach;
-                        }
-                        for (std::size_t k = 0; k < n; ++k)
-                            contact_pair<false>(b, m, p, touching[k].i, touching[k].j, nullptr);
-                    } else {
-                        for (const BodyPair& q : lists[t]) contact_pair<kMaterial>(b, m, p, q.i, q.j, bounced);
-                    }
-                });
+                with_bounces(
+                    t, [&](std::vector<BodyPair>* bounced) { listed_pairs<kMaterial>(b, m, p, lists[t], bounced); });
             });
             continue;
         }
