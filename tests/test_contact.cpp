@@ -22,6 +22,15 @@ namespace {
 
 Scene shipped(const std::string& name) { return load_scene_file(test::scene_path(name)); }
 
+// The scene with the impulse pass warm-started (`warm_start`) or not, where the scene allows it.
+Scene warm_started(Scene s, bool on = true) {
+    const CollisionDef& c = *s.collisions;
+    if (c.mode == RelaxMode::gauss_seidel && c.broad_phase == BroadPhase::grid &&
+        c.response == ContactResponse::velocity)
+        s.collisions->warm_start = on;
+    return s;
+}
+
 double momentum_x(World& w) {
     const auto v = w.velocities();
     double p = 0.0;
@@ -72,68 +81,75 @@ TEST(Contacts, CompressedBlockGainsNoEnergy) {
 // 1e-12 relative for e = 0, 0.5 and 1, and the closed form of a 1D impact with restitution e:
 // v₁' = (m₁v₁ + m₂v₂ + m₂e(v₂ − v₁))/(m₁ + m₂), v₂' likewise.
 TEST(Contacts, HeadOnKeepsMomentumAndMeetsRestitution) {
-    for (const double e : {0.0, 0.5, 1.0}) {
-        const std::string text = "[world]\nwidth = 20.0\nheight = 4.0\n[time]\nfps = 60\nsubsteps = 8\nduration = 3.0\n"
-                                 "[[particles]]\npos = [6.0, 2.0]\nvel = [2.0, 0.0]\nradius = 0.5\nmass = 1.0\n"
-                                 "restitution = " +
-                                 std::to_string(e) +
-                                 "\n[[particles]]\npos = [10.0, 2.0]\nvel = [-1.0, 0.0]\nradius = 0.5\nmass = 4.0\n"
-                                 "[collisions]\nwindow = false\n";
-        const Scene s = load_scene_string(text, "head_on.toml");
-        World w(s);
-        const double p0 = momentum_x(w);
-        for (std::int64_t k = 0; k < s.steps(); ++k) {
-            w.step();
-            ASSERT_NEAR(momentum_x(w), p0, 1e-12 * std::abs(p0)) << "e " << e << " step " << k;
+    for (const bool warm : {false, true})
+        for (const double e : {0.0, 0.5, 1.0}) {
+            const std::string text =
+                "[world]\nwidth = 20.0\nheight = 4.0\n[time]\nfps = 60\nsubsteps = 8\nduration = 3.0\n"
+                "[[particles]]\npos = [6.0, 2.0]\nvel = [2.0, 0.0]\nradius = 0.5\nmass = 1.0\n"
+                "restitution = " +
+                std::to_string(e) +
+                "\n[[particles]]\npos = [10.0, 2.0]\nvel = [-1.0, 0.0]\nradius = 0.5\nmass = 4.0\n"
+                "[collisions]\nwindow = false\n";
+            const Scene s = warm_started(load_scene_string(text, "head_on.toml"), warm);
+            World w(s);
+            const double p0 = momentum_x(w);
+            for (std::int64_t k = 0; k < s.steps(); ++k) {
+                w.step();
+                ASSERT_NEAR(momentum_x(w), p0, 1e-12 * std::abs(p0)) << "e " << e << " step " << k;
+            }
+            const double m1 = 1, m2 = 4, v1 = 2, v2 = -1;
+            const double v1e = (m1 * v1 + m2 * v2 + m2 * e * (v2 - v1)) / (m1 + m2);
+            const double v2e = (m1 * v1 + m2 * v2 + m1 * e * (v1 - v2)) / (m1 + m2);
+            EXPECT_NEAR(w.velocities()[0], v1e, 1e-9) << e << (warm ? ", warm-started" : "");
+            EXPECT_NEAR(w.velocities()[2], v2e, 1e-9) << e << (warm ? ", warm-started" : "");
         }
-        const double m1 = 1, m2 = 4, v1 = 2, v2 = -1;
-        const double v1e = (m1 * v1 + m2 * v2 + m2 * e * (v2 - v1)) / (m1 + m2);
-        const double v2e = (m1 * v1 + m2 * v2 + m1 * e * (v1 - v2)) / (m1 + m2);
-        EXPECT_NEAR(w.velocities()[0], v1e, 1e-9) << e;
-        EXPECT_NEAR(w.velocities()[2], v2e, 1e-9) << e;
-    }
 }
 
 // 400 circles, no walls, no gravity, random speeds, every circle colliding: momentum kept to
 // 1e-9 of Σ m|v| over 2 s (rounding of sums over 400 circles and many contacts).
 TEST(Contacts, PileWithoutWallsKeepsMomentum) {
-    const Scene s = load_scene_string(
-        "[world]\nwidth = 30.0\nheight = 30.0\n[time]\nfps = 60\nsubsteps = 8\nduration = 2.0\n"
-        "[[particles]]\nkind = \"grid\"\ncount = [20, 20]\norigin = [5.0, 5.0]\nspacing = [1.05, 1.05]\njitter = 0.02\n"
-        "radius = 0.5\nmass = 2.0\nvel = [0.3, -0.2]\n[[particles]]\npos = [2.0, 15.0]\nvel = [6.0, 0.5]\nmass = 5.0\n"
-        "radius = 0.8\nrestitution = 0.5\n[collisions]\nwindow = false\n",
-        "cloud.toml");
-    World w(s);
-    auto momentum = [&](double& scale) {
-        const auto v = w.velocities();
-        double px = 0.0, py = 0.0;
-        scale = 0.0;
-        for (std::size_t i = 0; i < w.size(); ++i) {
-            px += w.masses()[i] * v[2 * i], py += w.masses()[i] * v[2 * i + 1];
-            scale += w.masses()[i] * std::hypot(v[2 * i], v[2 * i + 1]);
+    for (const bool warm : {false, true}) {
+        const Scene s = warm_started(
+            load_scene_string("[world]\nwidth = 30.0\nheight = 30.0\n[time]\nfps = 60\nsubsteps = 8\nduration = 2.0\n"
+                              "[[particles]]\nkind = \"grid\"\ncount = [20, 20]\norigin = [5.0, 5.0]\nspacing = [1.05, "
+                              "1.05]\njitter = 0.02\n"
+                              "radius = 0.5\nmass = 2.0\nvel = [0.3, -0.2]\n[[particles]]\npos = [2.0, 15.0]\nvel = "
+                              "[6.0, 0.5]\nmass = 5.0\n"
+                              "radius = 0.8\nrestitution = 0.5\n[collisions]\nwindow = false\n",
+                              "cloud.toml"),
+            warm);
+        World w(s);
+        auto momentum = [&](double& scale) {
+            const auto v = w.velocities();
+            double px = 0.0, py = 0.0;
+            scale = 0.0;
+            for (std::size_t i = 0; i < w.size(); ++i) {
+                px += w.masses()[i] * v[2 * i], py += w.masses()[i] * v[2 * i + 1];
+                scale += w.masses()[i] * std::hypot(v[2 * i], v[2 * i + 1]);
+            }
+            return std::pair{px, py};
+        };
+        double scale = 0.0;
+        const auto [px0, py0] = momentum(scale);
+        std::size_t most_contacts = 0;
+        for (std::int64_t k = 0; k < s.steps(); ++k) {
+            w.step();
+            if (k % 60 == 0) most_contacts = std::max(most_contacts, w.overlap_stats().contacts);
         }
-        return std::pair{px, py};
-    };
-    double scale = 0.0;
-    const auto [px0, py0] = momentum(scale);
-    std::size_t most_contacts = 0;
-    for (std::int64_t k = 0; k < s.steps(); ++k) {
-        w.step();
-        if (k % 60 == 0) most_contacts = std::max(most_contacts, w.overlap_stats().contacts);
+        double unused = 0.0;
+        const auto [px, py] = momentum(unused);
+        EXPECT_NEAR(px, px0, 1e-9 * scale) << warm;
+        EXPECT_NEAR(py, py0, 1e-9 * scale) << warm;
+        EXPECT_GT(most_contacts, 20u); // they did collide (57 at the busiest sampled step)
     }
-    double unused = 0.0;
-    const auto [px, py] = momentum(unused);
-    EXPECT_NEAR(px, px0, 1e-9 * scale);
-    EXPECT_NEAR(py, py0, 1e-9 * scale);
-    EXPECT_GT(most_contacts, 20u); // they did collide (57 at the busiest sampled step)
 }
 
 // The heights of successive apexes of a ball dropped on the floor (centre above its resting
 // height): each is e² of the last. 16 substeps per frame; a contact step ends with the ball
 // at the floor rather than up to v·h above it (the time of impact inside a step is not
 // modelled), which loses at most m g v h per bounce: 0.2 % of a 5 m drop here.
-std::vector<double> apexes(double e, double duration) {
-    Scene s = shipped("bounce.toml");
+std::vector<double> apexes(double e, double duration, bool warm = false) {
+    Scene s = warm_started(shipped("bounce.toml"), warm);
     s.particles[0].restitution = e;
     s.duration = duration;
     World w(s);
@@ -149,16 +165,20 @@ std::vector<double> apexes(double e, double duration) {
 }
 
 TEST(Contacts, BounceApexesFallByRestitutionSquared) {
-    for (const double e : {0.5, 0.8, 1.0}) {
-        const std::vector<double> a = apexes(e, 8.0);
-        ASSERT_GE(a.size(), e == 0.5 ? 2u : 4u) << e; // until the impact speed is below 1 m/s
-        EXPECT_NEAR(a[0] / 4.75, e * e, 0.02 * e * e) << e;
-        for (std::size_t i = 1; i < a.size() && a[i] > 0.2; ++i) EXPECT_NEAR(a[i] / a[i - 1], e * e, 0.02 * e * e) << e;
+    for (const bool warm : {false, true}) {
+        for (const double e : {0.5, 0.8, 1.0}) {
+            const std::vector<double> a = apexes(e, 8.0, warm);
+            ASSERT_GE(a.size(), e == 0.5 ? 2u : 4u) << e; // until the impact speed is below 1 m/s
+            EXPECT_NEAR(a[0] / 4.75, e * e, 0.02 * e * e) << e << ", warm " << warm;
+            for (std::size_t i = 1; i < a.size() && a[i] > 0.2; ++i)
+                EXPECT_NEAR(a[i] / a[i - 1], e * e, 0.02 * e * e) << e << ", warm " << warm;
+        }
+        // e = 1: ten bounces, every apex within 1 % of the drop height.
+        const std::vector<double> a = apexes(1.0, 10 * 2.0 * std::sqrt(2.0 * 4.75 / 10.0) + 0.5, warm);
+        ASSERT_GE(a.size(), 10u);
+        for (std::size_t i = 0; i < 10; ++i)
+            EXPECT_NEAR(a[i], 4.75, 0.01 * 4.75) << "bounce " << i << ", warm " << warm;
     }
-    // e = 1: ten bounces, every apex within 1 % of the drop height.
-    const std::vector<double> a = apexes(1.0, 10 * 2.0 * std::sqrt(2.0 * 4.75 / 10.0) + 0.5);
-    ASSERT_GE(a.size(), 10u);
-    for (std::size_t i = 0; i < 10; ++i) EXPECT_NEAR(a[i], 4.75, 0.01 * 4.75) << "bounce " << i;
 }
 
 // A racked break with e = 1, μ = 0, until a ball first reaches a cushion. Each bounce is a
@@ -210,28 +230,33 @@ TEST(Contacts, ElasticBreakBelowEveryApproachKeepsEnergyExactly) {
 // Newton's cradle: after the strike the last ball leaves with ≥ 95 % of the striker's speed,
 // the striker and the middle balls keep < 5 %.
 TEST(Contacts, CradlePassesTheStrikeAlong) {
-    Scene s = shipped("cradle.toml");
-    s.duration = 1.6; // the last ball has left, and not yet reached the right wall
-    World w(s);
-    for (std::int64_t k = 0; k < s.steps(); ++k) w.step();
-    const auto v = w.velocities();
-    EXPECT_GE(v[2 * 5], 0.95 * 2.0);
-    for (int i = 0; i < 5; ++i) EXPECT_LT(std::abs(v[2 * i]), 0.05 * 2.0) << "ball " << i;
+    for (const bool warm : {false, true}) {
+        Scene s = warm_started(shipped("cradle.toml"), warm);
+        s.duration = 1.6; // the last ball has left, and not yet reached the right wall
+        World w(s);
+        for (std::int64_t k = 0; k < s.steps(); ++k) w.step();
+        const auto v = w.velocities();
+        EXPECT_GE(v[2 * 5], 0.95 * 2.0) << warm;
+        for (int i = 0; i < 5; ++i) EXPECT_LT(std::abs(v[2 * i]), 0.05 * 2.0) << "ball " << i << ", warm " << warm;
+    }
 }
 
 // Friction: a circle sliding at 5 m/s with μ = 0.3 decelerates at μg = 3 m/s² and stops after
 // v²/(2μg) = 4.1667 m, both within 1 %; Box2D 2.4.1 (fixed rotation, the same μ) within 2 %.
+// Warm-started, the floor's load is the impulse pass's, and so is the friction it bounds.
 TEST(Contacts, SlidingCircleStopsWhereCoulombSays) {
     const Scene s = shipped("slide.toml");
-    World w(s);
-    double stop_time = -1.0;
-    for (std::int64_t k = 0; k < s.steps() && stop_time < 0.0; ++k) {
-        w.step();
-        if (w.velocities()[0] == 0.0) stop_time = w.time();
+    for (const bool warm : {false, true}) {
+        World w(warm_started(s, warm));
+        double stop_time = -1.0;
+        for (std::int64_t k = 0; k < s.steps() && stop_time < 0.0; ++k) {
+            w.step();
+            if (w.velocities()[0] == 0.0) stop_time = w.time();
+        }
+        ASSERT_GT(stop_time, 0.0) << warm;
+        EXPECT_NEAR(5.0 / stop_time, 3.0, 0.03) << warm;
+        EXPECT_NEAR(w.positions()[0] - 1.0, 25.0 / 6.0, 0.01 * 25.0 / 6.0) << warm;
     }
-    ASSERT_GT(stop_time, 0.0);
-    EXPECT_NEAR(5.0 / stop_time, 3.0, 0.03);
-    EXPECT_NEAR(w.positions()[0] - 1.0, 25.0 / 6.0, 0.01 * 25.0 / 6.0);
     Box2dWorld b(s);
     for (int f = 0; f < 150; ++f) b.step_frame(); // 2.5 s: stopped
     EXPECT_NEAR(b.positions()[0] - 1.0, 25.0 / 6.0, 0.02 * 25.0 / 6.0);
@@ -267,7 +292,8 @@ TEST(Contacts, ShippedScenesNeverGainEnergy) {
         Scene s = load_scene_file(entry.path().string());
         if (!s.collisions || !s.forces.winds.empty() || s.particles.size() > 5000) continue;
         if (entry.path().filename() == "hard_outside.toml") continue;
-        expect_never_gains_energy(s, entry.path().filename().string());
+        expect_never_gains_energy(warm_started(s, false), entry.path().filename().string());
+        expect_never_gains_energy(warm_started(s, true), entry.path().filename().string() + ", warm-started");
         ++checked;
     }
     EXPECT_GE(checked, 15);
@@ -281,6 +307,7 @@ TEST(Contacts, ElasticPileNeverGainsEnergy) {
     Scene s = shipped("pile_5k.toml");
     for (ParticleDef& p : s.particles) p.restitution = 1.0;
     expect_never_gains_energy(s, "pile_5k with restitution 1");
+    expect_never_gains_energy(warm_started(s), "pile_5k with restitution 1, warm-started");
 }
 
 // A pile that starts at rest, over its 10 s: the kinetic energy a circle, mean of the frames of
@@ -289,8 +316,8 @@ struct RestFigures {
     double ke_per_circle = 0.0, moved = 0.0;
 };
 
-RestFigures rest_figures(const std::string& name) {
-    const Scene s = shipped(name);
+RestFigures rest_figures(const std::string& name, bool warm) {
+    const Scene s = warm_started(shipped(name), warm);
     World w(s);
     const std::vector<double> x0(w.positions().begin(), w.positions().end());
     double ke_sum = 0.0;
@@ -304,33 +331,56 @@ RestFigures rest_figures(const std::string& name) {
         r.moved =
             std::max(r.moved, std::hypot(w.positions()[2 * i] - x0[2 * i], w.positions()[2 * i + 1] - x0[2 * i + 1]));
     r.ke_per_circle = ke_sum / frames / static_cast<double>(w.size());
-    std::printf("%s: kinetic energy a circle, mean of the last second %.3g J; largest move %.3g m\n", name.c_str(),
-                r.ke_per_circle, r.moved);
+    std::printf("%s%s: kinetic energy a circle, mean of the last second %.3g J; largest move %.3g m\n", name.c_str(),
+                warm ? "" : " without warm start", r.ke_per_circle, r.moved);
     return r;
 }
 
-// A hexagonal pyramid on a static base, exactly touching, under gravity: nothing jammed. It
-// comes to rest to rounding (measured 1.7e-26 J a circle; the goal is 1e-9 J), but it settles
-// first: one Gauss–Seidel pass a substep holds each contact's load with an overlap of order
-// g h², so the stack sinks into itself by 1.13 mm (the goal of 1e-6 m is NOT reached; it falls
-// as h²: 0.22 mm at 16 substeps, 14 µm at 64, in rest_hex). The sinking is pinned within 2×.
-TEST(Contacts, HexPyramidComesToRest) {
-    const RestFigures r = rest_figures("rest_pyramid.toml");
-    EXPECT_LE(r.ke_per_circle, 1e-9);
-    EXPECT_LT(r.moved, 2.0 * 1.13e-3);
+// A hexagonal pyramid on a static base, exactly touching, under gravity: nothing jammed; and
+// the same packing filling a box exactly ten diameters wide (rows of 10 and 9 from wall to
+// wall): jammed. Both scenes declare warm_start: the contacts carry their weight from step to
+// step, and the first passes are swept until they converge (kImpulseSettled). Both then stay
+// at rest: the goal is at most 1e-9 J a circle over the last second and no circle moving more
+// than 1e-6 m in 10 s; measured 0 J and 0 m (the state never changes). The bounds are the goals.
+TEST(Contacts, RestingPilesStayAtRest) {
+    for (const char* name : {"rest_pyramid.toml", "rest_hex.toml"}) {
+        const RestFigures r = rest_figures(name, true);
+        EXPECT_LE(r.ke_per_circle, 1e-9) << name;
+        EXPECT_LE(r.moved, 1e-6) << name;
+    }
 }
 
-// The same packing filling a box exactly ten diameters wide (rows of 10 and 9 from wall to
-// wall): jammed. Here the goal (1e-9 J a circle, no move over 1e-6 m) is NOT reached: the rows
-// that span the box keep jittering sideways, about 1e-3 m/s, however small h (3.5e-7 J at 8
-// substeps, 5.2e-9 J at 64). Two rows (10 and 9) are enough; in a box 0.1 % wider they come to
-// rest (1e-11 J a circle or less).
-// The measured figures are pinned within 2× so that a change shows.
-TEST(Contacts, JammedHexPileStaysNearlyAtRest) {
-    const RestFigures r = rest_figures("rest_hex.toml");
-    const double ke_per_circle = r.ke_per_circle, moved = r.moved;
-    EXPECT_LT(ke_per_circle, 2.0 * 3.5e-7);
-    EXPECT_LT(moved, 2.0 * 9.0e-4);
+// Without warm start, one Gauss–Seidel pass a substep holds each contact's load with an
+// overlap of order g h²: the pyramid sinks into itself by 1.13 mm before it rests (1.6e-26 J a
+// circle), and the jammed rows of rest_hex keep jittering sideways, about 1e-3 m/s (3.5e-7 J a
+// circle, 0.9 mm; 5.2e-9 J at 64 substeps). These figures are pinned within 2× so that a change
+// of the default contact shows (docs/physics.md "Contacts").
+TEST(Contacts, WithoutWarmStartPilesSinkAndJammedRowsJitter) {
+    const RestFigures pyramid = rest_figures("rest_pyramid.toml", false);
+    EXPECT_LE(pyramid.ke_per_circle, 1e-9);
+    EXPECT_GT(pyramid.moved, 1.13e-3 / 2.0);
+    EXPECT_LT(pyramid.moved, 1.13e-3 * 2.0);
+    const RestFigures hex = rest_figures("rest_hex.toml", false);
+    EXPECT_GT(hex.ke_per_circle, 3.5e-7 / 2.0);
+    EXPECT_LT(hex.ke_per_circle, 3.5e-7 * 2.0);
+    EXPECT_GT(hex.moved, 9.0e-4 / 2.0);
+    EXPECT_LT(hex.moved, 9.0e-4 * 2.0);
+}
+
+// The impulse pass warm-starts the contacts the Gauss–Seidel pass lists on the grid; a scene
+// that asks for it with another mode, broad phase or response is refused, naming the key.
+TEST(Contacts, WarmStartNeedsTheListedContacts) {
+    for (const char* other : {"mode = \"jacobi\"", "broad_phase = \"all-pairs\"", "response = \"positions\""}) {
+        const std::string text = std::string("[time]\nh = 0.01\nduration = 1.0\n[[particles]]\npos = [1.0, "
+                                             "1.0]\n[collisions]\nwarm_start = true\n") +
+                                 other + "\n";
+        try {
+            load_scene_string(text, "warm.toml");
+            ADD_FAILURE() << other << " was accepted";
+        } catch (const std::exception& e) {
+            EXPECT_NE(std::string(e.what()).find("warm_start"), std::string::npos) << e.what();
+        }
+    }
 }
 
 // `check` warns about the equal split with unequal masses, with the momentum error of the worst

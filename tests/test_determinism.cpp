@@ -32,6 +32,10 @@ void rough(Scene& s) {
     s.collisions->restitution_threshold = 0.5;
 }
 
+// The impulse pass warm-started, with and without material (its friction path).
+void warm(Scene& s) { s.collisions->warm_start = true; }
+void rough_warm(Scene& s) { rough(s), warm(s); }
+
 const Case kCases[] = {
     {"chain", "chain.toml", 0.0, nullptr, "63f358f45151cbcf"},
     {"galton_3s", "galton.toml", 3.0, nullptr, "e3403c4d243efa03"},
@@ -43,6 +47,8 @@ const Case kCases[] = {
     {"hard_same_point", "hard_same_point.toml", 2.0, nullptr, "794cc73e44dc067d"},
     {"hourglass", "hourglass.toml", 2.0, nullptr, "eff307602fd9cdf3"},
     {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "a7d9b4a75ef7d286"},
+    {"pile_5k_warm", "pile_5k.toml", 1.5, warm, "f6bede7f14d0af95"},
+    {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "fa4e432acbc0fdce"},
 };
 
 class Determinism : public ::testing::TestWithParam<Case> {};

@@ -57,6 +57,10 @@ struct CollisionDef {
     bool window = true;                 // keep circles inside the window
     double restitution_threshold = 1.0; // m/s: slower approaches do not bounce (as Box2D's default)
     double wall_restitution = 0.0, wall_friction = 0.0;
+    /// An impulse pass before the position passes, warm-started from the last step's impulses
+    /// (docs/physics.md "Contacts"): stacks and piles placed at rest stay at rest. Needs
+    /// Gauss–Seidel on the grid with the velocity response; costs 1.3-1.6x the step's time.
+    bool warm_start = false;
 };
 
 } // namespace vbx

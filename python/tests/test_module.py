@@ -196,3 +196,22 @@ def test_step_releases_the_gil(scene_path):
     t.join()
     inside = [s for s in stamps if span["start"] < s < span["end"]]
     assert len(inside) > 10, f"{len(stamps)} stamps, none while stepping ({span})"
+
+
+# `warm_start` reaches the solver through the module: the hexagonal pyramid placed touching
+# stays exactly where it was put with it (docs/physics.md "Contacts"), and sinks by about a
+# millimetre (1.13 mm over its 10 s) in its first second without it.
+def test_warm_start_keeps_the_pyramid_at_rest(scene_path):
+    scene = vb.load_scene(scene_path("rest_pyramid.toml"))
+    assert scene.collisions.warm_start
+    moved = {}
+    for warm in (True, False):
+        collisions = scene.collisions  # a copy: set it back
+        collisions.warm_start = warm
+        scene.collisions = collisions
+        world = vb.World(scene)
+        start = np.array(world.positions)
+        world.step(scene.substeps * 60)
+        moved[warm] = float(np.max(np.hypot(*(np.array(world.positions) - start).T)))
+    assert moved[True] <= 1e-6
+    assert moved[False] > 1e-4

@@ -27,6 +27,18 @@ inline constexpr double kContactTolerance = 1e-3;
 /// time at 1 and at 2 threads; pile_100k (60 frames, 2 threads, 4 runs) 0.81x.
 inline constexpr double kContactListMargin = 0.1;
 
+/// The impulse pass (impulse.h) sweeps its contacts once a step, warm-started from the last
+/// step's impulses. Its first two passes have no such start (the first has no impulses yet;
+/// the second meets a whole step of the forces after the first step's half kick of the
+/// second-order start), and are swept until no contact's λ changes by more than
+/// kImpulseSettled (m/s; over a 10 s run that is a drift under 1e-11 m), at most
+/// kMaxInitialImpulseSweeps times. A pile placed touching at rest (rest_pyramid.toml,
+/// rest_hex.toml) then never moves: each sweep passes a push on by about one row, and their
+/// eight rows settle within a few hundred sweeps. With one sweep there as well, rest_hex sank
+/// 7.6 µm and rest_pyramid 0.33 mm while the impulses built up.
+inline constexpr double kImpulseSettled = 1e-14;
+inline constexpr int kMaxInitialImpulseSweeps = 10000;
+
 /// Passes spent at t = 0 pushing circles that were placed overlapping apart without giving them
 /// speed (positions and previous positions move together). A scene that still overlaps after
 /// these is denser than its window allows (`check` says so); its run goes on from there.

@@ -148,6 +148,7 @@ void Solver::integrate() {
 void Solver::resolve_collisions() {
     const CollisionDef& c = *collisions_;
     const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
+    if (c.warm_start && contacts_listed_) solve_impulses(); // the last step's contacts, in its grid order
     if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
     gather(grid ? grid_.order().data() : nullptr);
     relax_and_clamp(c.passes);
@@ -176,6 +177,39 @@ void Solver::relax_and_clamp(int passes) {
     }
 }
 
+// The impulse pass over the contacts the last step listed, with the bodies still in its grid
+// order at the positions it ended with: the velocities after the forces go in, and the
+// change the impulses make moves each centre by h times it (docs/physics.md "Contacts").
+void Solver::solve_impulses() {
+    std::vector<double>* kept = kept_velocity();
+    motion_.resize(size());
+    parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::size_t i = bodies_.id[k];
+            double vx, vy;
+            if (!kept) {
+                vx = (state_.x[2 * i] - state_.x_prev[2 * i]) / h_;
+                vy = (state_.x[2 * i + 1] - state_.x_prev[2 * i + 1]) / h_;
+            } else {
+                vx = (*kept)[2 * i], vy = (*kept)[2 * i + 1];
+            }
+            motion_[k] = {vx, vy, vx, vy};
+        }
+    });
+    impulse_pass(contacts_, bodies_, motion_, contact_, impulses_[0], impulses_[1], *pool_);
+    std::swap(impulses_[0], impulses_[1]);
+    parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::size_t i = bodies_.id[k];
+            const Motion& v = motion_[k];
+            const double dx = v.vx - v.ax, dy = v.vy - v.ay;
+            state_.x[2 * i] += h_ * dx, state_.x[2 * i + 1] += h_ * dy;
+            if (kept) (*kept)[2 * i] += dx, (*kept)[2 * i + 1] += dy;
+        }
+    });
+    state_.positions_changed();
+}
+
 // ṽ, the velocity before the position passes, and v, the velocity they leave (PBD's
 // (x − x_prev)/h for the Verlet family; v + Δx/h for methods that keep v), per body in grid
 // order; then the contacts' velocity pass.
@@ -202,10 +236,7 @@ void Solver::solve_contact_velocities() {
                 ay = (*kept)[2 * i + 1];
             }
             motion_[k] = {ax + (b.x - x) / h_, ay + (b.y - y) / h_, ax, ay};
-            if (contact_.material) {
-                material_k_[k] = material_[i];
-                start_[2 * k] = x, start_[2 * k + 1] = y;
-            }
+            if (contact_.material) start_[2 * k] = x, start_[2 * k + 1] = y;
         }
     });
     if (collisions_->circles && collisions_->broad_phase == BroadPhase::grid)
@@ -246,6 +277,7 @@ void Solver::gather(const std::uint32_t* order) {
             const std::uint32_t i = order ? order[k] : static_cast<std::uint32_t>(k);
             bodies_.id[k] = i;
             bodies_.body[k] = {state_.x[2 * i], state_.x[2 * i + 1], radius_[i], share_weight_[i]};
+            if (contact_.material) material_k_[k] = material_[i];
         }
     });
 }

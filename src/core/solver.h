@@ -14,6 +14,7 @@
 #include "contact.h"
 #include "forces.h"
 #include "grid.h"
+#include "impulse.h"
 #include "integrators.h"
 #include "relax.h"
 #include "thread_pool.h"
@@ -59,6 +60,7 @@ private:
     void gather(const std::uint32_t* order); // state → bodies_ in `order` (null: id order)
     void relax_and_clamp(int passes);
     void scatter();                  // bodies_ → state, carrying the velocity change
+    void solve_impulses();           // the impulse pass, before the position passes
     void solve_contact_velocities(); // the velocity pass (ContactResponse::velocity)
     void scatter_with_velocities();  // bodies_ and motion_ → state
     /// The velocity the method keeps as state (v_prev, v_{i-½}, for leapfrog; v for Euler, RK4,
@@ -94,6 +96,7 @@ private:
     std::vector<Material> material_;             // per particle id; empty when every e and μ is 0
     std::vector<Material> material_k_;           // material_ in grid order, for the pass
     ContactParams contact_;
+    ImpulseMemory impulses_[2]; // the impulse pass: the last pass's, and the one being written
 };
 
 } // namespace vbx

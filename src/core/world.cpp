@@ -52,6 +52,9 @@ std::string check_world_def(const WorldDef& d) {
             return "collisions.wall_friction must be finite and >= 0";
         if (!(std::isfinite(c->restitution_threshold) && c->restitution_threshold >= 0.0))
             return "collisions.restitution_threshold must be finite and >= 0";
+        if (c->warm_start && (c->mode != RelaxMode::gauss_seidel || c->broad_phase != BroadPhase::grid ||
+                              c->response != ContactResponse::velocity))
+            return "collisions.warm_start needs mode gauss-seidel, broad_phase grid and response velocity";
     }
     return {};
 }

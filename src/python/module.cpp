@@ -184,7 +184,8 @@ PYBIND11_MODULE(_core, m) {
         .def_readwrite("window", &CollisionDef::window)
         .def_readwrite("restitution_threshold", &CollisionDef::restitution_threshold)
         .def_readwrite("wall_restitution", &CollisionDef::wall_restitution)
-        .def_readwrite("wall_friction", &CollisionDef::wall_friction);
+        .def_readwrite("wall_friction", &CollisionDef::wall_friction)
+        .def_readwrite("warm_start", &CollisionDef::warm_start);
 
     py::class_<WorldDef, std::shared_ptr<WorldDef>>(m, "WorldDef",
                                                     "A world as plain data, the same definition the C++ API uses")

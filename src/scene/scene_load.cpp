@@ -297,6 +297,11 @@ void read_collisions(Fields& top, Scene& s) {
     c.broad_phase = f->choice_of("broad_phase", BroadPhase::grid);
     c.circles = f->boolean("circles", true);
     c.window = f->boolean("window", true);
+    c.warm_start = f->boolean("warm_start", false);
+    if (c.warm_start && (c.mode != RelaxMode::gauss_seidel || c.broad_phase != BroadPhase::grid ||
+                         c.response != ContactResponse::velocity))
+        f->fail("warm_start", "the impulse pass warm-starts the contacts the Gauss-Seidel pass lists on the grid: it "
+                              "needs mode = \"gauss-seidel\", broad_phase = \"grid\" and response = \"velocity\"");
     if (c.broad_phase == BroadPhase::all_pairs && s.particles.size() > kAllPairsLimit)
         f->fail("broad_phase",
                 fmt::format("all-pairs is O(N^2), the test oracle: at most {} circles (the scene has {})",
