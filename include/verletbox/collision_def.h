@@ -59,7 +59,7 @@ struct CollisionDef {
     double wall_restitution = 0.0, wall_friction = 0.0;
     /// An impulse pass before the position passes, warm-started from the last step's impulses
     /// (docs/physics.md "Contacts"): stacks and piles placed at rest stay at rest. Needs
-    /// Gauss–Seidel on the grid with the velocity response; costs 1.3-1.6x the step's time.
+    /// Gauss–Seidel on the grid with the velocity response; costs 1.5-1.7x the step's time.
     bool warm_start = false;
 };
 
