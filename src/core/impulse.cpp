@@ -212,7 +212,8 @@ void pass(const ContactLists& listed, const RelaxBodies& b, std::vector<Motion>&
     next.lambda.resize(total);
     if (kMaterial) next.tangent.resize(total);
     if (b.walls) {
-        if (next.wall.size() != 4 * n) next.wall.assign(4 * n, 0.0), next.wall_tangent.assign(4 * n, 0.0);
+        if (next.wall.size() != 4 * n) next.wall.assign(4 * n, 0.0);
+        if (kMaterial && next.wall_tangent.size() != 4 * n) next.wall_tangent.assign(4 * n, 0.0);
         for (const std::uint32_t id : next.wall_ids) std::fill_n(next.wall.begin() + 4 * id, 4, 0.0);
     }
     next.passes = last.passes + 1;
