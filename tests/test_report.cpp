@@ -246,7 +246,16 @@ TEST_F(Report, SlidesStartShiftsThePendulumPeriodByH) {
 // The collision sweep has every combination, and its Pareto fronts are the non-dominated rows.
 TEST_F(Report, CollisionSweepIsCompleteAndItsFrontsAreNonDominated) {
     const Csv c = csv("collisions.csv");
-    ASSERT_EQ(c.rows.size(), 3u * 2u + 2u); // quick: substeps {1,4,16} × passes {1,4}, Box2D at 4 and 16
+    // quick: substeps {1,4,16} × passes {1,4}, the three substep counts warm-started, Box2D at 4 and 16
+    ASSERT_EQ(c.rows.size(), 3u * 2u + 3u + 2u);
+    int warm = 0;
+    for (std::size_t i = 0; i < c.rows.size(); ++i)
+        if (c.rows[i].at("warm_start") == "1") {
+            EXPECT_EQ(c.rows[i].at("passes"), "1");
+            EXPECT_NE(c.rows[i].at("label").find("warm"), std::string::npos);
+            ++warm;
+        }
+    EXPECT_EQ(warm, 3);
     for (const auto& [flag, col] :
          {std::pair{"pareto_overlap", "mean_overlap"}, std::pair{"pareto_energy", "kinetic_energy_last_s_mean"}}) {
         int on_front = 0;

@@ -14,7 +14,10 @@ def test_report_collisions_on_a_users_scene(tmp_path, cli, scene_path):
     rows = list(csv.DictReader((out / "collisions.csv").open()))
     engines = {row["engine"] for row in rows}
     assert engines == {"verletbox", "box2d"}
-    assert len(rows) == 3 * 2 + 2  # --quick: substeps {1, 4, 16} x passes {1, 4}, Box2D at 4 and 16 iterations
+    # --quick: substeps {1, 4, 16} x passes {1, 4}, the three substep counts again with warm_start,
+    # Box2D at 4 and 16 iterations
+    assert len(rows) == 3 * 2 + 3 + 2
+    assert sorted(int(row["substeps"]) for row in rows if row["warm_start"] == "1") == [1, 4, 16]
     assert vb.read_png(out / "plots" / "collisions_overlap.png").shape[1] == 1000
 
 

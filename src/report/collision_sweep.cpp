@@ -9,26 +9,33 @@ namespace vbx {
 std::vector<CollisionSweepRow> collision_sweep(const Scene& pile, const CollisionSweepPlan& plan) {
     std::vector<CollisionSweepRow> rows;
     const double interval = pile.frame_interval();
-    for (int s : plan.substeps)
-        for (int p : plan.passes) {
-            Scene scene = pile;
-            scene.substeps = s;
-            scene.h = interval / s;
-            if (scene.collisions) scene.collisions->passes = p;
-            CollisionSweepRow r;
-            r.substeps = s;
-            r.passes = p;
-            try {
-                r.bench = bench_scene(scene, plan.frames, plan.threads);
-            } catch (const RunError&) {
-                r.status = RunStatus::diverged;
-                r.bench.scene = pile.source;
-                r.bench.frames = plan.frames;
-                r.bench.ms_per_frame = r.bench.mean_overlap = r.bench.max_overlap = r.bench.kinetic_energy =
-                    r.bench.kinetic_energy_last_s_mean = std::numeric_limits<double>::quiet_NaN();
-            }
-            rows.push_back(r);
+    auto run = [&](int s, int p, bool warm) {
+        Scene scene = pile;
+        scene.substeps = s;
+        scene.h = interval / s;
+        if (scene.collisions) scene.collisions->passes = p, scene.collisions->warm_start = warm; // as labelled
+        CollisionSweepRow r;
+        r.substeps = s;
+        r.passes = p;
+        r.warm_start = warm;
+        try {
+            r.bench = bench_scene(scene, plan.frames, plan.threads);
+        } catch (const RunError&) {
+            r.status = RunStatus::diverged;
+            r.bench.scene = pile.source;
+            r.bench.frames = plan.frames;
+            r.bench.ms_per_frame = r.bench.mean_overlap = r.bench.max_overlap = r.bench.kinetic_energy =
+                r.bench.kinetic_energy_last_s_mean = std::numeric_limits<double>::quiet_NaN();
         }
+        rows.push_back(r);
+    };
+    for (int s : plan.substeps)
+        for (int p : plan.passes) run(s, p, false);
+    const CollisionDef* c = pile.collisions ? &*pile.collisions : nullptr;
+    const bool warm_allowed = c && c->mode == RelaxMode::gauss_seidel && c->broad_phase == BroadPhase::grid &&
+                              c->response == ContactResponse::velocity;
+    if (plan.warm_start_rows && warm_allowed)
+        for (int s : plan.substeps) run(s, 1, true);
     for (int vi : plan.box2d_iterations) {
         Scene scene = pile;
         scene.box2d.velocity_iterations = vi;

@@ -17,6 +17,7 @@ struct CollisionSweepRow {
     BenchRow bench;               // engine, ms/frame, overlaps and kinetic energy at the end
     int substeps = 0, passes = 0; // verletbox: steps per frame, relaxation passes per step
     int velocity_iterations = 0;  // box2d
+    bool warm_start = false;      // verletbox: with [collisions] warm_start
     RunStatus status = RunStatus::ok;
     bool pareto_overlap = false; // on the front of (ms/frame, mean overlap)
     bool pareto_energy = false;  // on the front of (ms/frame, kinetic energy over the last second)
@@ -26,9 +27,13 @@ struct CollisionSweepPlan {
     std::vector<int> substeps, passes, box2d_iterations;
     std::int64_t frames = 600;
     unsigned threads = 1; // verletbox's; Box2D 2.4.1 runs on one
+    /// Each substep count once more at one pass with warm_start (docs/physics.md "Warm-started
+    /// impulses"), where the pile's contacts allow it: the trade of its cost against rest.
+    bool warm_start_rows = true;
 };
 
-/// Every combination, in plan order: verletbox rows first, then Box2D's. The frame interval
+/// Every combination, in plan order: verletbox rows first (the warm-started ones after the
+/// others), then Box2D's. The frame interval
 /// stays the scene's, so h = interval / substeps.
 std::vector<CollisionSweepRow> collision_sweep(const Scene& pile, const CollisionSweepPlan& plan);
 

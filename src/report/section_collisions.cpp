@@ -15,20 +15,22 @@ std::string body(const ReportFolder& out, const Scene& pile, const Plan& plan, s
     if (progress) *progress << "report: collisions (" << rows.size() << " runs)\n";
     auto label = [](const CollisionSweepRow& r) {
         return r.bench.engine == "box2d" ? fmt::format("Box2D vi={}", r.velocity_iterations)
-                                         : fmt::format("{}x{}", r.substeps, r.passes);
+                                         : fmt::format("{}x{}{}", r.substeps, r.passes, r.warm_start ? " warm" : "");
     };
-    std::string csv = "engine,substeps,passes,velocity_iterations,frames,ms_per_frame,mean_overlap,max_overlap,"
-                      "kinetic_energy,status,pareto_overlap,pareto_energy,label,kinetic_energy_last_s_mean\n";
+    std::string csv =
+        "engine,substeps,passes,velocity_iterations,frames,ms_per_frame,mean_overlap,max_overlap,"
+        "kinetic_energy,status,pareto_overlap,pareto_energy,label,kinetic_energy_last_s_mean,warm_start\n";
     std::string md =
         "| engine | substeps × passes / velocity iterations | ms/frame | mean overlap (m) | max overlap (m) "
         "| kinetic energy at the end (J) | mean over the last second (J) | Pareto: overlap | energy (last second) "
         "|\n|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : rows) {
-        csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.bench.engine, r.substeps, r.passes,
+        csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.bench.engine, r.substeps, r.passes,
                            r.velocity_iterations, r.bench.frames, csv_number(r.bench.ms_per_frame),
                            csv_number(r.bench.mean_overlap), csv_number(r.bench.max_overlap),
                            csv_number(r.bench.kinetic_energy), run_status_name(r.status), int(r.pareto_overlap),
-                           int(r.pareto_energy), label(r), csv_number(r.bench.kinetic_energy_last_s_mean));
+                           int(r.pareto_energy), label(r), csv_number(r.bench.kinetic_energy_last_s_mean),
+                           int(r.warm_start));
         md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.bench.engine, label(r),
                           md_number(r.bench.ms_per_frame), md_number(r.bench.mean_overlap),
                           md_number(r.bench.max_overlap), md_number(r.bench.kinetic_energy),
@@ -86,7 +88,8 @@ std::string collision_section(Context& ctx) {
     const Scene& pile = ctx.pile;
     std::string md = fmt::format(
         "## Collisions\n\n`{}` ({} circles) for {} frames at each substeps × "
-        "passes, and Box2D 2.4.1 at each velocity-iteration count (position iterations {}, continuous collision {}). "
+        "passes, each substep count once more at one pass with `warm_start` (\"warm\"), and Box2D 2.4.1 at each "
+        "velocity-iteration count (position iterations {}, continuous collision {}). "
         "Overlaps and kinetic energy are read at the end. A row is on the Pareto front when no other row is both "
         "faster and closer (mean overlap, or kinetic energy left).\n\n",
         pile.source, pile.particles.size(), plan.collisions.frames, pile.box2d.position_iterations,
