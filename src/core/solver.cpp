@@ -177,6 +177,12 @@ void Solver::relax_and_clamp(int passes) {
     }
 }
 
+// Particle i's velocity in this step: (x − x_prev)/h for the Verlet family, else the one kept.
+std::pair<double, double> Solver::step_velocity(std::size_t i, const std::vector<double>* kept) const {
+    if (kept) return {(*kept)[2 * i], (*kept)[2 * i + 1]};
+    return {(state_.x[2 * i] - state_.x_prev[2 * i]) / h_, (state_.x[2 * i + 1] - state_.x_prev[2 * i + 1]) / h_};
+}
+
 // The impulse pass over the contacts the last step listed, with the bodies still in its grid
 // order at the positions it ended with: the velocities after the forces go in, and the
 // change the impulses make moves each centre by h times it (docs/physics.md "Contacts").
@@ -185,14 +191,7 @@ void Solver::solve_impulses() {
     motion_.resize(size());
     parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
-            const std::size_t i = bodies_.id[k];
-            double vx, vy;
-            if (!kept) {
-                vx = (state_.x[2 * i] - state_.x_prev[2 * i]) / h_;
-                vy = (state_.x[2 * i + 1] - state_.x_prev[2 * i + 1]) / h_;
-            } else {
-                vx = (*kept)[2 * i], vy = (*kept)[2 * i + 1];
-            }
+            const auto [vx, vy] = step_velocity(bodies_.id[k], kept);
             motion_[k] = {vx, vy, vx, vy};
         }
     });
@@ -227,14 +226,7 @@ void Solver::solve_contact_velocities() {
             const std::size_t i = bodies_.id[k];
             const Body& b = bodies_.body[k];
             const double x = state_.x[2 * i], y = state_.x[2 * i + 1]; // before the position passes
-            double ax, ay;
-            if (!kept) {
-                ax = (x - state_.x_prev[2 * i]) / h_;
-                ay = (y - state_.x_prev[2 * i + 1]) / h_;
-            } else {
-                ax = (*kept)[2 * i];
-                ay = (*kept)[2 * i + 1];
-            }
+            const auto [ax, ay] = step_velocity(i, kept);
             motion_[k] = {ax + (b.x - x) / h_, ay + (b.y - y) / h_, ax, ay};
             if (contact_.material) start_[2 * k] = x, start_[2 * k + 1] = y;
         }

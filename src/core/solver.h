@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <memory>
@@ -66,6 +67,8 @@ private:
     /// The velocity the method keeps as state (v_prev, v_{i-½}, for leapfrog; v for Euler, RK4,
     /// velocity Verlet); null for the Verlet family, whose velocity is x − x_prev.
     std::vector<double>* kept_velocity();
+    /// Particle i's velocity in this step: (x − x_prev)/h, or kept's (kept_velocity()).
+    std::pair<double, double> step_velocity(std::size_t i, const std::vector<double>* kept) const;
     void check_finite();
     template <class Fn>
     void parallel_chunks(std::size_t n, Fn&& fn);
