@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <type_traits>
 
 #include "constants.h"
@@ -184,18 +183,7 @@ bool circle_walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p
 template <bool kMaterial, bool kFriction = kMaterial>
 void walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, ThreadPool& pool) {
     if constexpr (!kMaterial) {
-        // Eight flags at a time: a word of zeros (nearly all of them) is passed over at once.
-        const std::size_t n = b.size(), words = n / 8;
-        const std::uint8_t* flag = b.touching_wall.data();
-        for (std::size_t w = 0; w < words; ++w) {
-            std::uint64_t bits;
-            std::memcpy(&bits, flag + 8 * w, 8);
-            if (bits == 0) continue;
-            for (std::size_t k = 8 * w; k < 8 * w + 8; ++k)
-                if (flag[k]) circle_walls<false, false>(b, m, p, k);
-        }
-        for (std::size_t k = 8 * words; k < n; ++k)
-            if (flag[k]) circle_walls<false, false>(b, m, p, k);
+        for_each_touching_wall(b, [&](std::size_t k) { circle_walls<false, false>(b, m, p, k); });
         return;
     }
     const std::size_t n = b.size();

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "constants.h"
 
@@ -127,10 +126,11 @@ double sweep_pairs(const std::vector<BodyPair>& list, std::size_t base, const Re
 
 // The walls of the circles the last clamp flagged (a pile's walls touch a few hundred of its
 // circles), each wall within the contact tolerance a contact with a static body. `warm`:
-// record and warm-start them; else one sweep, returning the largest change of a λ.
+// record them in `bodies` (grid indices) and warm-start them; else one sweep over `bodies`,
+// returning the largest change of a λ.
 template <bool kMaterial>
 double wall_impulses(const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, const ImpulseMemory& last,
-                     ImpulseMemory& next, double inv_h, bool warm) {
+                     ImpulseMemory& next, std::vector<std::uint32_t>& bodies, double inv_h, bool warm) {
     constexpr double normals[4][2] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
     double change = 0.0;
     auto circle = [&](std::size_t k) {
@@ -168,24 +168,14 @@ double wall_impulses(const RelaxBodies& b, std::vector<Motion>& m, const Contact
         }
     };
     if (warm) {
-        // Eight flags at a time: a word of zeros (nearly all of them) is passed over at once.
         next.wall_ids.clear();
-        next.wall_bodies.clear();
-        const std::uint8_t* flag = b.touching_wall.data();
-        const std::size_t n = b.size();
-        for (std::size_t w = 0; w < n; w += 8) {
-            std::uint64_t bits = 0;
-            if (w + 8 <= n)
-                std::memcpy(&bits, flag + w, 8);
-            else
-                bits = 1;
-            if (bits == 0) continue;
-            for (std::size_t k = w; k < std::min(w + 8, n); ++k)
-                if (flag[k])
-                    next.wall_ids.push_back(b.id[k]), next.wall_bodies.push_back(static_cast<std::uint32_t>(k));
-        }
+        bodies.clear();
+        for_each_touching_wall(b, [&](std::size_t k) {
+            next.wall_ids.push_back(b.id[k]);
+            bodies.push_back(static_cast<std::uint32_t>(k));
+        });
     }
-    for (const std::uint32_t k : next.wall_bodies) circle(k);
+    for (const std::uint32_t k : bodies) circle(k);
     return change;
 }
 
@@ -226,14 +216,15 @@ void pass(const ContactLists& listed, const RelaxBodies& b, std::vector<Motion>&
             pool.run(lists.size(), [&](std::size_t t) { fn(t, lists[t], base[parity][t]); });
         }
     };
-    if (b.walls) wall_impulses<kMaterial>(b, m, p, last, next, inv_h, true);
+    std::vector<std::uint32_t> at_walls; // the flagged circles' grid indices, from the warm start to the sweeps
+    if (b.walls) wall_impulses<kMaterial>(b, m, p, last, next, at_walls, inv_h, true);
     each_list([&](std::size_t, const std::vector<BodyPair>& list, std::size_t at) {
         warm_start_pairs<kMaterial>(list, at, b, m, p, last, next);
     });
     // One sweep a step; the first two passes until no λ changes by more than kImpulseSettled.
     const int sweeps = next.passes <= 2 ? kMaxInitialImpulseSweeps : 1;
     for (int s = 0; s < sweeps; ++s) {
-        double largest = b.walls ? wall_impulses<kMaterial>(b, m, p, last, next, inv_h, false) : 0.0;
+        double largest = b.walls ? wall_impulses<kMaterial>(b, m, p, last, next, at_walls, inv_h, false) : 0.0;
         std::fill(change.begin(), change.end(), 0.0);
         each_list([&](std::size_t t, const std::vector<BodyPair>& list, std::size_t at) {
             change[t] = std::max(change[t], sweep_pairs<kMaterial>(list, at, b, m, p, next, inv_h));

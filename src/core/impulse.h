@@ -40,7 +40,6 @@ struct ImpulseMemory {
     std::vector<double> lambda;              // per pair: λ
     std::vector<double> tangent;             // per pair, with friction: this pass's friction impulse
     std::vector<std::uint32_t> wall_ids;     // the circles whose wall impulses are kept
-    std::vector<std::uint32_t> wall_bodies;  // the same by grid index
     std::vector<double> wall;                // 4 per particle id (left, right, bottom, top); 0 if not in wall_ids
     std::vector<double> wall_tangent;        // as `wall`, with friction: this pass's friction impulses
     std::int64_t passes = 0;                 // impulse passes run so far, this one included; 0: none

@@ -6,6 +6,7 @@
 // circle). The slide writes c₁ = c₁ - 0.5δû; with its own δ < 0 that pulls the circles
 // together, against its "desloca no sentido contrário".
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -57,6 +58,23 @@ struct RelaxBodies {
 inline bool touches_wall(const Body& c, double width, double height, double tolerance) {
     const double touch = c.r * tolerance;
     return (c.x - c.r < touch) | (width - c.r - c.x < touch) | (c.y - c.r < touch) | (height - c.r - c.y < touch);
+}
+
+/// Calls fn(k) for each circle b.touching_wall flags, in index order. Eight flags at a time: a
+/// word of zeros (nearly all of a pile's) is passed over at once.
+template <class Fn>
+void for_each_touching_wall(const RelaxBodies& b, Fn&& fn) {
+    const std::size_t n = b.size(), words = n / 8;
+    const std::uint8_t* flag = b.touching_wall.data();
+    for (std::size_t w = 0; w < words; ++w) {
+        std::uint64_t bits;
+        std::memcpy(&bits, flag + 8 * w, 8);
+        if (bits == 0) continue;
+        for (std::size_t k = 8 * w; k < 8 * w + 8; ++k)
+            if (flag[k]) fn(k);
+    }
+    for (std::size_t k = 8 * words; k < n; ++k)
+        if (flag[k]) fn(k);
 }
 
 /// Direction to separate two circles whose centres coincide: a fixed pseudo-random unit vector
