@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -260,6 +261,38 @@ TEST(Contacts, SlidingCircleStopsWhereCoulombSays) {
     Box2dWorld b(s);
     for (int f = 0; f < 150; ++f) b.step_frame(); // 2.5 s: stopped
     EXPECT_NEAR(b.positions()[0] - 1.0, 25.0 / 6.0, 0.02 * 25.0 / 6.0);
+}
+
+// slope.toml: a floor tilted by 20° (tan 20° = 0.364). With μ = 0.5 static friction holds a
+// ball at rest on it, and a ball perched on a static circle; with μ = 0.2 a ball slides at
+// a = g (sin 20° − 0.2 cos 20°) from rest, x = a t²/2. With and without warm_start.
+// Bounds: held balls 1e-9 m over 3 s (the hold is exact but for rounding near x = 13 m, about
+// 1e-15 m a step over 1440 steps; before the slide friction takes away went back with it, they
+// crept at g sin 20° h, 2.1 cm in 3 s); the slide within 0.1 % of the closed form (exact for
+// constant acceleration but for the first step's offset, a h²/2, here 3e-6 of the distance);
+// Box2D 2.4.1, fixed rotation, within 2 %.
+TEST(Contacts, FrictionHoldsOnASlopeOrSlidesAsCoulombSays) {
+    const Scene s = shipped("slope.toml");
+    const double g = 10.0, theta = 20.0 * std::numbers::pi / 180.0;
+    const double a = g * (std::sin(theta) - 0.2 * std::cos(theta));
+    const double t = s.duration;
+    for (const bool warm : {false, true}) {
+        World w(warm_started(s, warm));
+        const std::vector<double> x0(w.positions().begin(), w.positions().end());
+        w.step(s.steps());
+        ASSERT_NEAR(w.time(), t, 1e-9);
+        for (const int held : {0, 3}) {
+            EXPECT_LE(std::abs(w.positions()[2 * held] - x0[2 * held]), 1e-9) << held << " warm " << warm;
+            EXPECT_LE(std::abs(w.positions()[2 * held + 1] - x0[2 * held + 1]), 1e-9) << held << " warm " << warm;
+        }
+        EXPECT_NEAR(w.positions()[2] - x0[2], 0.5 * a * t * t, 1e-3 * 0.5 * a * t * t) << warm;
+        EXPECT_DOUBLE_EQ(w.positions()[3], x0[3]) << warm; // on the floor throughout
+    }
+    Box2dWorld b(s);
+    const double b0 = b.positions()[2];
+    for (int f = 0; f < 180; ++f) b.step_frame();
+    EXPECT_NEAR(b.positions()[2] - b0, 0.5 * a * t * t, 0.02 * 0.5 * a * t * t);
+    EXPECT_NEAR(b.positions()[0], 1.0, 0.02 * 0.25); // Box2D's hold, within 2 % of a radius
 }
 
 // Passivity: on every shipped scene with collisions and no wind, the total energy (kinetic +

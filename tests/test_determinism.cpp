@@ -46,9 +46,9 @@ const Case kCases[] = {
     {"pendulum_90", "pendulum_90.toml", 0.0, nullptr, "ddbf0d4c06a1059d"},
     {"hard_same_point", "hard_same_point.toml", 2.0, nullptr, "794cc73e44dc067d"},
     {"hourglass", "hourglass.toml", 2.0, nullptr, "eff307602fd9cdf3"},
-    {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "a7d9b4a75ef7d286"},
+    {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "723a0573466be231"},
     {"pile_5k_warm", "pile_5k.toml", 1.5, warm, "f6bede7f14d0af95"},
-    {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "fa4e432acbc0fdce"},
+    {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "c87ee17748c8e809"},
 };
 
 class Determinism : public ::testing::TestWithParam<Case> {};

@@ -49,8 +49,8 @@ inline bool in_contact(const Body& P, const Body& Q, double d2) {
 /// One pair: i and j in contact after the position passes get their normal (and, with
 /// material, tangential) relative velocity set. `Material` false: e = μ = 0 for every circle.
 template <bool kMaterial>
-inline void contact_pair(const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::size_t i,
-                         std::size_t j, std::vector<BodyPair>* bounces) {
+inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::size_t i, std::size_t j,
+                         std::vector<BodyPair>* bounces) {
     const Body& P = b.body[i];
     const Body& Q = b.body[j];
     const double dx = Q.x - P.x, dy = Q.y - P.y;
@@ -108,6 +108,12 @@ inline void contact_pair(const RelaxBodies& b, std::vector<Motion>& m, const Con
             const double dvt = friction_change(vt, mu, vn + dvn - an);
             a.vx -= si * dvt * tx, a.vy -= si * dvt * ty;
             c.vx += sj * dvt * tx, c.vy += sj * dvt * ty;
+            // The step's slide goes with the speed friction took: see contact_wall.
+            Body& pi = b.body[i];
+            Body& pj = b.body[j];
+            const double hx = p.h * dvt * tx, hy = p.h * dvt * ty;
+            pi.x -= si * hx, pi.y -= si * hy;
+            pj.x += sj * hx, pj.y += sj * hy;
         }
     }
 }
@@ -146,6 +152,12 @@ inline bool contact_wall(Body& c, Motion& v, double gap, double gap_before, doub
             const double tx = -ny, ty = nx;
             const double dvt = friction_change(tx * v.vx + ty * v.vy, mu, vn + dvn - an);
             v.vx += dvt * tx, v.vy += dvt * ty;
+            // The step already moved the circle along the wall by h times the speed friction
+            // has just taken away; take that slide back as well (the step's position then
+            // moves with the velocity after friction, as in symplectic Euler). Without it a
+            // circle held by static friction on a slope crept at g sin θ h: 2.1 cm in 3 s on a
+            // 20° slope with μ = 0.5 at 8 substeps.
+            c.x += h * dvt * tx, c.y += h * dvt * ty;
         }
     }
     return true;
@@ -201,7 +213,7 @@ void walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, Threa
 // The pairs of one grid row, in the Gauss–Seidel relaxation's order: the cell's own pairs and
 // the forward neighbours (x+1, y), (x-1, y+1), (x, y+1), (x+1, y+1). Touches rows y and y+1.
 template <bool kMaterial>
-void pairs_in_row(const UniformGrid& g, const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, int cy,
+void pairs_in_row(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, int cy,
                   std::vector<BodyPair>* bounces) {
     const auto start = g.cell_start();
     const int nx = g.nx(), ny = g.ny();
@@ -291,8 +303,8 @@ void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, const ContactP
 // apart, a coin flip that would sit on the chain of contacts), then solved; with material a
 // pair apart now may still have bounced, and each is looked at in turn.
 template <bool kMaterial>
-void listed_pairs(const RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p,
-                  const std::vector<BodyPair>& list, std::vector<BodyPair>* bounced) {
+void listed_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, const std::vector<BodyPair>& list,
+                  std::vector<BodyPair>* bounced) {
     if constexpr (kMaterial) {
         for (const BodyPair& q : list) contact_pair<true>(b, m, p, q.i, q.j, bounced);
     } else {

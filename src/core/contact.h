@@ -9,7 +9,9 @@
 // so a push that removed overlap already there at the start of the step (spawned, left by the
 // last step, passed on through neighbours or off a wall) leaves no speed, and momentum is kept
 // for the mass split. Coulomb friction then removes tangential relative speed up to μ times the
-// normal velocity change target − ṽₙ. Circles do not rotate: friction only slides.
+// normal velocity change target − ṽₙ, and the circles move back by h times the speed it took
+// (the step's slide goes with it, so static friction holds on a slope). Circles do not
+// rotate: friction only slides.
 // Pairs combine e by the maximum and μ by the geometric mean, as Box2D does.
 // A bounce is a collision of its own: ṽ of the pair takes the impulse −(1 + e)ṽₙ, so the contacts
 // visited after it see the approach it leaves (pairwise collisions one after the other, each
@@ -51,7 +53,7 @@ struct ContactParams {
 };
 
 /// The velocity pass over the contacts the grid finds (bodies and motion in the grid's order),
-/// walls first and last when b.walls is set (a bounce off a wall also moves the circle).
+/// walls first and last when b.walls is set (a bounce off a wall, and friction, also move circles).
 /// Deterministic for any thread count, in the Gauss–Seidel relaxation's order (even rows, then
 /// odd rows). With `listed`, the pairs the last Gauss–Seidel pass listed are the candidates
 /// (the same order; see kContactListMargin); without, the grid is walked again.
