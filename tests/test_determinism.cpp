@@ -49,6 +49,9 @@ const Case kCases[] = {
     {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "723a0573466be231"},
     {"pile_5k_warm", "pile_5k.toml", 1.5, warm, "f6bede7f14d0af95"},
     {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "c87ee17748c8e809"},
+    // Warm-started on a hard case (500 circles from one point) and among static circles.
+    {"hard_same_point_warm", "hard_same_point.toml", 1.0, warm, "806137a09ca9b0e4"},
+    {"hourglass_warm", "hourglass.toml", 2.0, warm, "7f38b30fa33eb32d"},
 };
 
 class Determinism : public ::testing::TestWithParam<Case> {};
