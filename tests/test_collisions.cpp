@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include <verletbox/errors.h>
 #include <verletbox/scene_load.h>
@@ -11,6 +13,7 @@
 
 #include "advisories.h"
 #include "simulation.h"
+#include "solver.h"
 #include "test_support.h"
 
 namespace vbx {
@@ -96,6 +99,41 @@ TEST(HardCases, SpawnedOnOnePointSeparate) {
     const OverlapStats o = w.overlap_stats();
     EXPECT_LT(o.max_overlap_fraction, 0.2); // separated: no pair is left deeply overlapping
     EXPECT_LT(o.mean_overlap_fraction, 0.02);
+}
+
+// A hexagonal pile 70 circles wide and 70 rows high (4,865 circles, r = 0.5 m), exactly
+// touching and wall to wall: the separation before the first step finds only rounding to
+// push, and stops once no pass moves a circle by more than 64 ulps of the window's side.
+// Before that rule two circles passed one ulp (2.2e-16 m) back and forth for all 20,000
+// passes, 7 s of start-up. Bounds: under 100 passes (measured 1), and no circle
+// moved by more than 1e-12 m (rounding near 60 m is 7e-15 m a step).
+TEST(HardCases, TouchingPileStartsWithoutEndlessSeparation) {
+    const int wide = 70, rows = 70;
+    const double dy = std::sqrt(3.0) / 2.0;
+    std::string toml = "name = 'hex'\n[world]\nwidth = " + std::to_string(wide) +
+                       ".0\nheight = " + std::to_string(rows * dy + 2.0) +
+                       "\n[time]\nfps = 60\nsubsteps = 8\nduration = 1.0\n";
+    char line[256];
+    for (int r = 0; r < rows; ++r) {
+        const double y = 0.5 + r * dy, x0 = r % 2 ? 1.0 : 0.5;
+        std::snprintf(
+            line, sizeof line,
+            "[[particles]]\nkind = 'line'\ncount = %d\nfrom = [%.17g, %.17g]\nto = [%.17g, %.17g]\nradius = 0.5\n",
+            wide - r % 2, x0, y, wide - x0, y);
+        toml += line;
+    }
+    toml += "[forces.gravity]\ng = [0.0, -10.0]\n[collisions]\n";
+    const Scene s = load_scene_string(toml, "hex_70x70");
+    const Solver solver(s, 1);
+    EXPECT_LT(solver.separation_passes(), 100) << "passes: " << solver.separation_passes();
+    Scene placed = s;
+    placed.collisions.reset(); // the centres as placed: nothing separates them
+    World start(placed);
+    ASSERT_EQ(solver.size(), 4865u);
+    double moved = 0.0;
+    for (std::size_t i = 0; i < 2 * solver.size(); ++i)
+        moved = std::max(moved, std::abs(solver.positions()[i] - start.positions()[i]));
+    EXPECT_LE(moved, 1e-12);
 }
 
 // hard_coincident.toml: two coincident circles end exactly touching after the first step.

@@ -43,6 +43,9 @@ inline constexpr int kMaxInitialImpulseSweeps = 10000;
 /// speed (positions and previous positions move together). A scene that still overlaps after
 /// these is denser than its window allows (`check` says so); its run goes on from there.
 inline constexpr int kMaxInitialSeparationPasses = 20000;
+/// The initial separation stops once no circle moves by more than this times the window's
+/// larger side in a pass: 64 ulps of a coordinate there, rounding and nothing more.
+inline constexpr double kInitialSeparationSettled = 64.0 * 2.220446049250313e-16;
 
 /// Work a parallel stage gives each task, in particles: below 8192 a chunk is done in about
 /// the time a wake-up through the pool costs (measured on pile_5k: fewer, larger chunks were

@@ -82,14 +82,20 @@ void Solver::separate_initial_overlaps() {
     if (!collisions_->circles || size() < 2) return;
     const bool grid = collisions_->broad_phase == BroadPhase::grid;
     for (int pass = 0; pass < kMaxInitialSeparationPasses; ++pass) {
+        separation_passes_ = pass + 1;
         if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
         gather(grid ? grid_.order().data() : nullptr);
         const std::vector<Body> before = bodies_.body;
         relax_and_clamp(1);
-        bool moved = false;
-        for (std::size_t k = 0; k < size() && !moved; ++k)
-            moved = bodies_.body[k].x != before[k].x || bodies_.body[k].y != before[k].y;
-        if (!moved) return;
+        // Done once no circle moved by more than rounding: exactly touching rows can pass one
+        // ulp back and forth between two circles for ever (a 70 × 70 hexagonal pile spent all
+        // 20,000 passes, 7 s, moving two circles by 2.2e-16 m each pass).
+        const double settled = kInitialSeparationSettled * std::max(width_, height_);
+        double moved = 0.0;
+        for (std::size_t k = 0; k < size(); ++k)
+            moved =
+                std::max({moved, std::abs(bodies_.body[k].x - before[k].x), std::abs(bodies_.body[k].y - before[k].y)});
+        if (!(moved > settled)) return;
         for (std::size_t k = 0; k < size(); ++k) {
             const std::size_t i = bodies_.id[k];
             state_.x[2 * i] = bodies_.body[k].x;

@@ -42,6 +42,8 @@ public:
     std::span<const double> masses() const { return mass_; }
     std::span<const double> radii() const { return radius_; }
     std::span<const std::uint8_t> fixed() const { return fixed_; }
+    /// Passes the initial separation of overlapping circles took (0 without collisions).
+    int separation_passes() const { return separation_passes_; }
 
     double kinetic_energy();
     /// Overlaps and contacts of the current state (none without collisions).
@@ -87,6 +89,7 @@ private:
 
     std::optional<CollisionDef> collisions_;
     double width_, height_, max_diameter_ = 0.0;
+    int separation_passes_ = 0;
     std::unique_ptr<ThreadPool> pool_;
     UniformGrid grid_;
     RelaxBodies bodies_;
