@@ -295,6 +295,30 @@ TEST(Contacts, FrictionHoldsOnASlopeOrSlidesAsCoulombSays) {
     EXPECT_NEAR(b.positions()[0], 1.0, 0.02 * 0.25); // Box2D's hold, within 2 % of a radius
 }
 
+// A bounce takes no friction, in speed or in position: an oblique elastic collision of two
+// equal balls (no gravity, 3 m/s, struck off-centre by half a radius) ends where the same
+// collision without friction does. The bounced pair leaves with ṽ's relative velocity and its
+// cluster's common push, which keeps none of the pair's friction, so the step's slide is not
+// taken back there either (when it was, the balls ended 2e-4 m off). Bound 1e-12 m: the
+// friction's equal and opposite changes cancel in the common push only to rounding.
+TEST(Contacts, ABounceTakesNoFriction) {
+    auto end = [](double mu) {
+        char toml[1024];
+        std::snprintf(toml, sizeof toml,
+                      "name = 'oblique'\n[world]\nwidth = 20.0\nheight = 20.0\n[time]\nfps = 60\nsubsteps = 8\n"
+                      "duration = 1.0\n[[particles]]\npos = [10.0, 10.0]\nradius = 0.5\nrestitution = 1.0\n"
+                      "friction = %g\n[[particles]]\npos = [7.0, 10.25]\nvel = [3.0, 0.0]\nradius = 0.5\n"
+                      "restitution = 1.0\nfriction = %g\n[collisions]\nwindow = false\n",
+                      mu, mu);
+        World w(load_scene_string(toml, "oblique"));
+        w.step(480);
+        return std::vector<double>(w.positions().begin(), w.positions().end());
+    };
+    const std::vector<double> rough = end(0.5), smooth = end(0.0);
+    EXPECT_GT(std::abs(smooth[1] - 10.0), 0.1); // the struck ball was sent off at an angle
+    for (std::size_t k = 0; k < rough.size(); ++k) EXPECT_NEAR(rough[k], smooth[k], 1e-12) << k;
+}
+
 // Passivity: on every shipped scene with collisions and no wind, the total energy (kinetic +
 // gravity + springs) never rises above its start at any frame (over at most 4 s) by more than
 // the reading's own error: the velocity reported with collisions is the first-order

@@ -108,12 +108,16 @@ inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactPa
             const double dvt = friction_change(vt, mu, vn + dvn - an);
             a.vx -= si * dvt * tx, a.vy -= si * dvt * ty;
             c.vx += sj * dvt * tx, c.vy += sj * dvt * ty;
-            // The step's slide goes with the speed friction took: see contact_wall.
-            Body& pi = b.body[i];
-            Body& pj = b.body[j];
-            const double hx = p.h * dvt * tx, hy = p.h * dvt * ty;
-            pi.x -= si * hx, pi.y -= si * hy;
-            pj.x += sj * hx, pj.y += sj * hy;
+            // The step's slide goes with the speed friction took (see contact_wall), but not
+            // at a bounce: its pair leaves with ṽ's relative velocity and its cluster's common
+            // push (settle_bounces), which keeps none of this pair's friction.
+            if (!is_bounce(an, e, p.threshold)) {
+                Body& pi = b.body[i];
+                Body& pj = b.body[j];
+                const double hx = p.h * dvt * tx, hy = p.h * dvt * ty;
+                pi.x -= si * hx, pi.y -= si * hy;
+                pj.x += sj * hx, pj.y += sj * hy;
+            }
         }
     }
 }
