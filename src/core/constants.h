@@ -4,6 +4,7 @@
 // speed or what is refused.
 
 #include <cstddef>
+#include <limits>
 
 namespace vbx {
 
@@ -45,7 +46,7 @@ inline constexpr int kMaxInitialImpulseSweeps = 10000;
 inline constexpr int kMaxInitialSeparationPasses = 20000;
 /// The initial separation stops once no circle moves by more than this times the window's
 /// larger side in a pass: 64 ulps of a coordinate there, rounding and nothing more.
-inline constexpr double kInitialSeparationSettled = 64.0 * 2.220446049250313e-16;
+inline constexpr double kInitialSeparationSettled = 64.0 * std::numeric_limits<double>::epsilon();
 
 /// Work a parallel stage gives each task, in particles: below 8192 a chunk is done in about
 /// the time a wake-up through the pool costs (measured on pile_5k: fewer, larger chunks were

@@ -51,8 +51,8 @@ inline bool in_contact(const Body& P, const Body& Q, double d2) {
 template <bool kMaterial>
 inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::size_t i, std::size_t j,
                          std::vector<BodyPair>* bounces) {
-    const Body& P = b.body[i];
-    const Body& Q = b.body[j];
+    Body& P = b.body[i];
+    Body& Q = b.body[j];
     const double dx = Q.x - P.x, dy = Q.y - P.y;
     const double d2 = dx * dx + dy * dy;
     const double wsum = P.w + Q.w;
@@ -112,11 +112,9 @@ inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactPa
             // at a bounce: its pair leaves with ṽ's relative velocity and its cluster's common
             // push (settle_bounces), which keeps none of this pair's friction.
             if (!is_bounce(an, e, p.threshold)) {
-                Body& pi = b.body[i];
-                Body& pj = b.body[j];
                 const double hx = p.h * dvt * tx, hy = p.h * dvt * ty;
-                pi.x -= si * hx, pi.y -= si * hy;
-                pj.x += sj * hx, pj.y += sj * hy;
+                P.x -= si * hx, P.y -= si * hy;
+                Q.x += sj * hx, Q.y += sj * hy;
             }
         }
     }
