@@ -3,6 +3,7 @@
 // scene. Each bound is stated with its reason next to it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -295,14 +296,20 @@ TEST(Contacts, FrictionHoldsOnASlopeOrSlidesAsCoulombSays) {
     EXPECT_NEAR(b.positions()[0], 1.0, 0.02 * 0.25); // Box2D's hold, within 2 % of a radius
 }
 
-// A bounce takes no friction, in speed or in position: an oblique elastic collision of two
-// equal balls (no gravity, 3 m/s, struck off-centre by half a radius) ends where the same
-// collision without friction does. The bounced pair leaves with ṽ's relative velocity and its
-// cluster's common push, which keeps none of the pair's friction, so the step's slide is not
-// taken back there either (when it was, the balls ended 2e-4 m off). Bound 1e-12 m: the
-// friction's equal and opposite changes cancel in the common push only to rounding.
-TEST(Contacts, ABounceTakesNoFriction) {
-    auto end = [](double mu) {
+// A bounce rubs as Coulomb says. Two equal balls, no gravity: one at 3 m/s along x strikes the
+// other, at rest, off-centre by half a radius (e = 1). At contact the normal from striker to
+// struck is n = (√(1 − 0.25²), −0.25) and t = (0.25, √(1 − 0.25²)); the relative velocity has
+// vₙ = −3 n_x and v_t = −0.75. The normal change is (1 + e)|vₙ|, and friction takes the
+// tangential speed up to μ(1 + e)|vₙ| = μ · 5.81: all of it at μ = 0.5 (the balls stick along
+// t), 0.58 m/s of it at μ = 0.1 (they slip), none at μ = 0. Equal masses share each change
+// half and half, so the struck ball leaves with ½((1 + e)|vₙ| n + Δv_t t) and the striker
+// with the rest of its 3 m/s. Bounds: 0.1 % of 3 m/s (the normal is the line of centres once
+// the push has moved them apart, found up to 3 m/s × h = 6 mm deep, which turns it by up to
+// 0.1°; measured 3.5e-4 m/s off at most); Box2D 2.4.1 (fixed rotation, the same e and μ)
+// within 2 % of 3 m/s. The kinetic energy never rises (4.5 J before). Before friction went
+// into ṽ here, a bounced pair kept none of it: μ = 0.5 left as μ = 0 does, 0.36 m/s off.
+TEST(Contacts, ABounceRubsAsCoulombSays) {
+    auto scene = [](double mu) {
         char toml[1024];
         std::snprintf(toml, sizeof toml,
                       "name = 'oblique'\n[world]\nwidth = 20.0\nheight = 20.0\n[time]\nfps = 60\nsubsteps = 8\n"
@@ -310,13 +317,37 @@ TEST(Contacts, ABounceTakesNoFriction) {
                       "friction = %g\n[[particles]]\npos = [7.0, 10.25]\nvel = [3.0, 0.0]\nradius = 0.5\n"
                       "restitution = 1.0\nfriction = %g\n[collisions]\nwindow = false\n",
                       mu, mu);
-        World w(load_scene_string(toml, "oblique"));
-        w.step(480);
-        return std::vector<double>(w.positions().begin(), w.positions().end());
+        return load_scene_string(toml, "oblique");
     };
-    const std::vector<double> rough = end(0.5), smooth = end(0.0);
-    EXPECT_GT(std::abs(smooth[1] - 10.0), 0.1); // the struck ball was sent off at an angle
-    for (std::size_t k = 0; k < rough.size(); ++k) EXPECT_NEAR(rough[k], smooth[k], 1e-12) << k;
+    const double nx = std::sqrt(1.0 - 0.25 * 0.25), ny = -0.25, tx = 0.25, ty = nx;
+    const double vn = -3.0 * nx, vt = -0.75;
+    for (const double mu : {0.0, 0.1, 0.5}) {
+        const double dvn = -2.0 * vn, dvt = std::clamp(-vt, -mu * dvn, mu * dvn);
+        const double struck[2] = {0.5 * (dvn * nx + dvt * tx), 0.5 * (dvn * ny + dvt * ty)};
+        const double striker[2] = {3.0 - struck[0], -struck[1]};
+        const Scene s = scene(mu);
+        for (const bool warm : {false, true}) {
+            World w(warm_started(s, warm));
+            double most = w.kinetic_energy();
+            for (std::int64_t k = 0; k < s.steps(); ++k) {
+                w.step();
+                most = std::max(most, w.kinetic_energy());
+            }
+            const auto v = w.velocities();
+            for (int c = 0; c < 2; ++c) {
+                EXPECT_NEAR(v[c], struck[c], 0.003) << "mu " << mu << " warm " << warm << " axis " << c;
+                EXPECT_NEAR(v[2 + c], striker[c], 0.003) << "mu " << mu << " warm " << warm << " axis " << c;
+            }
+            EXPECT_LE(most, 4.5 * (1.0 + 1e-12)) << "mu " << mu << " warm " << warm;
+        }
+        Box2dWorld b(s);
+        for (int f = 0; f < 60; ++f) b.step_frame();
+        const auto bv = b.velocities();
+        for (int c = 0; c < 2; ++c) {
+            EXPECT_NEAR(bv[c], struck[c], 0.06) << "Box2D, mu " << mu << " axis " << c;
+            EXPECT_NEAR(bv[2 + c], striker[c], 0.06) << "Box2D, mu " << mu << " axis " << c;
+        }
+    }
 }
 
 // Passivity: on every shipped scene with collisions and no wind, the total energy (kinetic +

@@ -46,9 +46,9 @@ const Case kCases[] = {
     {"pendulum_90", "pendulum_90.toml", 0.0, nullptr, "ddbf0d4c06a1059d"},
     {"hard_same_point", "hard_same_point.toml", 2.0, nullptr, "a2e32e9dfbeb1c7e"},
     {"hourglass", "hourglass.toml", 2.0, nullptr, "eff307602fd9cdf3"},
-    {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "96a0074e10b8684b"},
+    {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "24cf6952a6265818"},
     {"pile_5k_warm", "pile_5k.toml", 1.5, warm, "f6bede7f14d0af95"},
-    {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "b55cdfd713df1cf8"},
+    {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "cadcb81098fef00d"},
     // Warm-started on a hard case (500 circles from one point) and among static circles.
     {"hard_same_point_warm", "hard_same_point.toml", 1.0, warm, "709e6be808faff83"},
     {"hourglass_warm", "hourglass.toml", 2.0, warm, "7f38b30fa33eb32d"},

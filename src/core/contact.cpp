@@ -103,19 +103,26 @@ inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactPa
     }
     if constexpr (kMaterial) {
         if (mu > 0.0) {
+            // Coulomb: the tangential relative speed goes, up to μ times the normal change,
+            // target − ṽₙ (at a bounce (1 + e)|ṽₙ|). A bounced pair leaves with ṽ's relative
+            // velocity and its cluster's common push (settle_bounces), so its friction acts on
+            // ṽ's tangential speed and goes into ṽ as the bounce's impulse did; it goes into v
+            // as well, which leaves the push v − ṽ as it was.
+            const bool bounce = is_bounce(an, e, p.threshold);
             const double tx = -ny, ty = nx;
-            const double vt = tx * (c.vx - a.vx) + ty * (c.vy - a.vy);
+            const double vt =
+                bounce ? tx * (c.ax - a.ax) + ty * (c.ay - a.ay) : tx * (c.vx - a.vx) + ty * (c.vy - a.vy);
             const double dvt = friction_change(vt, mu, vn + dvn - an);
             a.vx -= si * dvt * tx, a.vy -= si * dvt * ty;
             c.vx += sj * dvt * tx, c.vy += sj * dvt * ty;
-            // The step's slide goes with the speed friction took (see contact_wall), but not
-            // at a bounce: its pair leaves with ṽ's relative velocity and its cluster's common
-            // push (settle_bounces), which keeps none of this pair's friction.
-            if (!is_bounce(an, e, p.threshold)) {
-                const double hx = p.h * dvt * tx, hy = p.h * dvt * ty;
-                P.x -= si * hx, P.y -= si * hy;
-                Q.x += sj * hx, Q.y += sj * hy;
+            if (bounce) {
+                a.ax -= si * dvt * tx, a.ay -= si * dvt * ty;
+                c.ax += sj * dvt * tx, c.ay += sj * dvt * ty;
             }
+            // The step's slide goes with the speed friction took (see contact_wall).
+            const double hx = p.h * dvt * tx, hy = p.h * dvt * ty;
+            P.x -= si * hx, P.y -= si * hy;
+            Q.x += sj * hx, Q.y += sj * hy;
         }
     }
 }

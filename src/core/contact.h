@@ -10,8 +10,9 @@
 // last step, passed on through neighbours or off a wall) leaves no speed, and momentum is kept
 // for the mass split. Coulomb friction then removes tangential relative speed up to μ times the
 // normal velocity change target − ṽₙ, and the circles move back by h times the speed it took
-// (the step's slide goes with it, so static friction holds on a slope), except at a bounce,
-// which keeps none of its friction. Circles do not rotate: friction only slides.
+// (the step's slide goes with it, so static friction holds on a slope). At a bounce it acts on
+// ṽ's tangential speed and goes into ṽ, as the bounce does. Circles do not rotate: friction
+// only slides.
 // Pairs combine e by the maximum and μ by the geometric mean, as Box2D does.
 // A bounce is a collision of its own: ṽ of the pair takes the impulse −(1 + e)ṽₙ, so the contacts
 // visited after it see the approach it leaves (pairwise collisions one after the other, each
