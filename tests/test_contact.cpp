@@ -439,20 +439,22 @@ TEST(Contacts, RestingPilesStayAtRest) {
 }
 
 // Without warm start, one Gauss–Seidel pass a substep holds each contact's load with an
-// overlap of order g h²: the pyramid sinks into itself by 1.13 mm before it rests (1.6e-26 J a
-// circle), and the jammed rows of rest_hex keep jittering sideways, about 1e-3 m/s (3.5e-7 J a
-// circle, 0.9 mm; 5.2e-9 J at 64 substeps). These figures are pinned within 2× so that a change
-// of the default contact shows (docs/physics.md "Contacts").
-TEST(Contacts, WithoutWarmStartPilesSinkAndJammedRowsJitter) {
+// overlap of order g h²: the pyramid sinks into itself by 1.11 mm before it rests (7e-29 J a
+// circle), and the jammed rows of rest_hex sink 0.91 mm and rest too (2.4e-26 J a circle).
+// They used to keep jittering sideways, about 1e-3 m/s (3.5e-7 J a circle): circles centred on
+// a cell boundary flipped the pass's order from step to step, which the grid's cell hysteresis
+// (kCellHysteresis) ends. The rest is held to the goal of the warm-started piles (1e-9 J), and
+// the sinking is pinned within 2× so that a change of the default contact shows
+// (docs/physics.md "Contacts").
+TEST(Contacts, WithoutWarmStartPilesSinkThenRest) {
     const RestFigures pyramid = rest_figures("rest_pyramid.toml", false);
     EXPECT_LE(pyramid.ke_per_circle, 1e-9);
-    EXPECT_GT(pyramid.moved, 1.13e-3 / 2.0);
-    EXPECT_LT(pyramid.moved, 1.13e-3 * 2.0);
+    EXPECT_GT(pyramid.moved, 1.11e-3 / 2.0);
+    EXPECT_LT(pyramid.moved, 1.11e-3 * 2.0);
     const RestFigures hex = rest_figures("rest_hex.toml", false);
-    EXPECT_GT(hex.ke_per_circle, 3.5e-7 / 2.0);
-    EXPECT_LT(hex.ke_per_circle, 3.5e-7 * 2.0);
-    EXPECT_GT(hex.moved, 9.0e-4 / 2.0);
-    EXPECT_LT(hex.moved, 9.0e-4 * 2.0);
+    EXPECT_LE(hex.ke_per_circle, 1e-9);
+    EXPECT_GT(hex.moved, 9.1e-4 / 2.0);
+    EXPECT_LT(hex.moved, 9.1e-4 * 2.0);
 }
 
 // The impulse pass warm-starts the contacts the Gauss–Seidel pass lists on the grid; a scene

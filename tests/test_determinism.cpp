@@ -38,20 +38,20 @@ void rough_warm(Scene& s) { rough(s), warm(s); }
 
 const Case kCases[] = {
     {"chain", "chain.toml", 0.0, nullptr, "63f358f45151cbcf"},
-    {"galton_3s", "galton.toml", 3.0, nullptr, "e3403c4d243efa03"},
+    {"galton_3s", "galton.toml", 3.0, nullptr, "6c27960aeeb39821"},
     {"projectile", "projectile.toml", 0.0, nullptr, "3a67fa19bc07de13"},
     {"spring", "spring.toml", 0.0, nullptr, "583ff3b7f5661757"},
     {"damped_spring", "damped_spring.toml", 0.0, nullptr, "34dee78f70fd5d16"},
     {"wind", "wind.toml", 0.0, nullptr, "f679c26ef3d5c7e7"},
     {"pendulum_90", "pendulum_90.toml", 0.0, nullptr, "ddbf0d4c06a1059d"},
-    {"hard_same_point", "hard_same_point.toml", 2.0, nullptr, "a2e32e9dfbeb1c7e"},
-    {"hourglass", "hourglass.toml", 2.0, nullptr, "eff307602fd9cdf3"},
-    {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "24cf6952a6265818"},
-    {"pile_5k_warm", "pile_5k.toml", 1.5, warm, "f6bede7f14d0af95"},
-    {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "cadcb81098fef00d"},
+    {"hard_same_point", "hard_same_point.toml", 2.0, nullptr, "05d8c9d26588a39e"},
+    {"hourglass", "hourglass.toml", 2.0, nullptr, "6a8086aba0df31c5"},
+    {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "0e1070d5c0fdc574"},
+    {"pile_5k_warm", "pile_5k.toml", 1.5, warm, "dcf78363e66d6dc5"},
+    {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "bbaf0be8b0404b50"},
     // Warm-started on a hard case (500 circles from one point) and among static circles.
-    {"hard_same_point_warm", "hard_same_point.toml", 1.0, warm, "709e6be808faff83"},
-    {"hourglass_warm", "hourglass.toml", 2.0, warm, "7f38b30fa33eb32d"},
+    {"hard_same_point_warm", "hard_same_point.toml", 1.0, warm, "43fe4b82b68c0e92"},
+    {"hourglass_warm", "hourglass.toml", 2.0, warm, "5d1e3377fc13fc85"},
 };
 
 class Determinism : public ::testing::TestWithParam<Case> {};

@@ -2,6 +2,7 @@
 // method has it, the grid against the all-pairs oracle, and determinism across thread counts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "contact.h"
@@ -135,6 +136,69 @@ TEST(Grid, FindsEveryOverlappingPair) {
         EXPECT_GT(expected.size(), 100u); // a real test: many pairs
         EXPECT_EQ(overlapping_pairs(grid, sorted), expected) << "seed " << seed;
     }
+}
+
+// With kept cells (UniformGrid::keep_cells), each circle stays in its last cell while within
+// the margin of it, and the grid still finds exactly the overlapping pairs all-pairs finds:
+// the same 600 mixed circles binned, then every one moved by up to a tenth of a cell (some
+// past the margin, into a new cell), binned again, five times over. And a circle moved across
+// a cell boundary by less than the margin keeps its cell, one moved past it does not.
+TEST(Grid, KeptCellsStillFindEveryOverlappingPair) {
+    const double margin = 0.01, diameter = 1.2;
+    for (std::uint64_t seed : {1u, 2u}) {
+        RelaxBodies b = random_bodies(600, seed, 20.0, 0.1, 0.6);
+        UniformGrid grid;
+        grid.keep_cells(margin);
+        Rng rng(seed + 100);
+        std::size_t kept = 0, moved_on = 0;
+        for (int round = 0; round < 6; ++round) {
+            if (round > 0)
+                for (Body& c : b.body)
+                    c.x += rng.uniform(-0.1, 0.1) * diameter, c.y += rng.uniform(-0.1, 0.1) * diameter;
+            const RelaxBodies sorted = in_grid_order(b, grid, diameter);
+            EXPECT_EQ(overlapping_pairs(grid, sorted), overlapping_pairs_all(b))
+                << "seed " << seed << " round " << round;
+            EXPECT_NEAR(grid.cell(), diameter / (1.0 - 2.0 * margin), 1e-12);
+            // The cells of a few circles, from the order: whether the kept ones are kept.
+            const auto start = grid.cell_start();
+            std::vector<std::size_t> cell_of(b.size());
+            for (std::size_t c = 0; c + 1 < start.size(); ++c)
+                for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) cell_of[grid.order()[k]] = c;
+            if (round == 0) continue;
+            for (std::size_t i = 0; i < b.size(); ++i) {
+                const double fx = (b.body[i].x - grid.origin_x()) / grid.cell();
+                const double fy = (b.body[i].y - grid.origin_y()) / grid.cell();
+                const std::size_t plain = static_cast<std::size_t>(std::clamp(fy, 0.0, grid.ny() - 1.0)) * grid.nx() +
+                                          static_cast<std::size_t>(std::clamp(fx, 0.0, grid.nx() - 1.0));
+                kept += cell_of[i] != plain;
+            }
+            moved_on += 1;
+        }
+        EXPECT_GT(kept, 0u) << "some circles just past a boundary kept their cell"; // a real test
+        EXPECT_EQ(moved_on, 5u);
+    }
+    // One circle: 0.5 % of a cell past its cell's right boundary stays, 2 % past moves on.
+    UniformGrid grid;
+    grid.keep_cells(margin);
+    const double cell = 1.0 / (1.0 - 2.0 * margin);
+    // Circle 0 moves; 1 and 2 hold the box of the centres (and so the origin, 0) in place.
+    std::vector<double> xy = {0.5 * cell, 0.5 * cell, 0.1 * cell, 0.1 * cell, 3.5 * cell, 3.5 * cell};
+    grid.build(xy, 1.0);
+    auto cell_x = [&](std::uint32_t id) {
+        const auto start = grid.cell_start();
+        for (std::size_t c = 0; c + 1 < start.size(); ++c)
+            for (std::uint32_t k = start[c]; k < start[c + 1]; ++k)
+                if (grid.order()[k] == id) return static_cast<int>(c % grid.nx());
+        return -1;
+    };
+    EXPECT_EQ(grid.origin_x(), 0.0);
+    EXPECT_EQ(cell_x(0), 0);
+    xy[0] = 1.005 * cell;
+    grid.build(xy, 1.0);
+    EXPECT_EQ(cell_x(0), 0);
+    xy[0] = 1.02 * cell;
+    grid.build(xy, 1.0);
+    EXPECT_EQ(cell_x(0), 1);
 }
 
 // Every particle lands in exactly one cell, in ascending id within its cell.

@@ -64,6 +64,17 @@ inline constexpr double kRunawayCoordinate = 1e150;
 inline constexpr double kMinGridCells = 4096.0;
 inline constexpr double kGridCellsPerCircle = 4.0;
 
+/// The solver's grid keeps a circle in its cell while its centre is within this fraction of a
+/// cell outside it (UniformGrid::keep_cells; cells 1/(1 − 2·0.01) = 1.02 diameters wide). A
+/// circle on a cell boundary otherwise changes cells with every rounding-sized move, and the
+/// Gauss–Seidel order of its pairs, and the pass's result, with it: rest_hex's rows, whose
+/// centres sit on boundaries, jittered at 3.5e-7 J a circle for ever; now they rest (2.4e-26 J).
+/// In pile_5k a column pushed out of a 4.9 mm overlap as its circle crossed x = 1.5 m hopped
+/// off at 0.43 m/s; its median settled energy over seeds 1–24 went from 5.5e-6 to 2.9e-6 J a
+/// circle, over seeds 25–48 it stayed (6.6e-6, 6.4e-6). The larger cells cost pile_20k 1.04–1.07x
+/// the time (docs/physics.md "Contacts").
+inline constexpr double kCellHysteresis = 0.01;
+
 /// The O(N²) all-pairs broad phase (the oracle of the grid tests) is refused above this many
 /// circles: 50,000 circles are 1.25e9 pair tests a pass, seconds a step.
 inline constexpr std::size_t kAllPairsLimit = 50'000;

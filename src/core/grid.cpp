@@ -41,7 +41,12 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     if (!(hx >= lx && hy >= ly)) lx = ly = hx = hy = 0.0; // empty, or NaN: one cell
     const double w = std::min(hx - lx, 1e12), h = std::min(hy - ly, 1e12);
     const double max_cells = std::max(kMinGridCells, kGridCellsPerCircle * static_cast<double>(n));
+    if (margin_ > 0.0) min_cell /= 1.0 - 2.0 * margin_;
     cell_ = std::max({min_cell, std::sqrt((w + min_cell) * (h + min_cell) / max_cells), 1e-9});
+    if (margin_ > 0.0) { // the origin on a multiple of the cell (the box grows by less than one)
+        lx = std::floor(lx / cell_) * cell_;
+        ly = std::floor(ly / cell_) * cell_;
+    }
     x0_ = lx;
     y0_ = ly;
     nx_ = std::max(1, static_cast<int>(w / cell_) + 1);
@@ -53,6 +58,9 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     cell_of_.resize(n);
     start_.assign(cells + 1, 0);
     const double max_x = static_cast<double>(nx_ - 1), max_y = static_cast<double>(ny_ - 1);
+    const double margin = margin_;
+    const bool keep = margin > 0.0 && cell_ == last_cell_ && lx == last_x0_ && ly == last_y0_ && last_cx_.size() == n;
+    if (margin > 0.0) last_cx_.resize(n), last_cy_.resize(n);
     run([&](std::size_t, std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
             // Clamped as comparisons (minsd/maxsd): rounding at the box's edge, or a NaN, must
@@ -62,9 +70,20 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
             fy = fy > 0.0 ? fy : 0.0;
             fx = fx < max_x ? fx : max_x;
             fy = fy < max_y ? fy : max_y;
-            cell_of_[i] = static_cast<std::uint32_t>(static_cast<int>(fy) * nx_ + static_cast<int>(fx));
+            int cx = static_cast<int>(fx), cy = static_cast<int>(fy);
+            if (margin > 0.0) {
+                if (keep) { // the last cell while within the margin of it (and in the grid)
+                    const int lcx = last_cx_[i], lcy = last_cy_[i];
+                    if (lcx < nx_ && lcy < ny_ && fx >= lcx - margin && fx < lcx + 1 + margin && fy >= lcy - margin &&
+                        fy < lcy + 1 + margin)
+                        cx = lcx, cy = lcy;
+                }
+                last_cx_[i] = cx, last_cy_[i] = cy;
+            }
+            cell_of_[i] = static_cast<std::uint32_t>(cy * nx_ + cx);
         }
     });
+    last_cell_ = cell_, last_x0_ = lx, last_y0_ = ly;
     for (std::size_t i = 0; i < n; ++i) ++start_[cell_of_[i] + 1];
     for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
     order_.resize(n);

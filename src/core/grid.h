@@ -16,6 +16,14 @@ public:
     /// Grows the cell when the box would need more than max(4N, 4096) cells.
     void build(std::span<const double> xy, double min_cell, ThreadPool* pool = nullptr);
 
+    /// From the next build on, each circle stays in the cell it had at the last build while its
+    /// centre is within `margin` (a fraction of a cell) outside it. Cells are then
+    /// min_cell/(1 − 2·margin) wide, so that touching circles still sit in the same or adjacent
+    /// cells, and the grid's origin is a multiple of the cell, so that it stays put while the
+    /// box of the centres moves. A build with another cell size, origin or count of circles
+    /// bins afresh.
+    void keep_cells(double margin) { margin_ = margin; }
+
     int nx() const { return nx_; }
     int ny() const { return ny_; }
     double cell() const { return cell_; }
@@ -29,6 +37,9 @@ private:
     int nx_ = 0, ny_ = 0;
     double cell_ = 0.0, x0_ = 0.0, y0_ = 0.0;
     std::vector<std::uint32_t> order_, start_, cell_of_, cursor_;
+    double margin_ = 0.0;
+    std::vector<std::int32_t> last_cx_, last_cy_; // per id, the cell of the last build
+    double last_cell_ = 0.0, last_x0_ = 0.0, last_y0_ = 0.0;
 };
 
 /// Rows first, first + step, … split into blocks holding about equal numbers of circles (piles

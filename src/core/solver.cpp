@@ -53,6 +53,7 @@ Solver::Solver(const WorldDef& def, unsigned threads)
     const bool by_mass = collisions_ && collisions_->split == MassSplit::mass;
     share_weight_.resize(n);
     for (std::size_t i = 0; i < n; ++i) share_weight_[i] = fixed_[i] ? 0.0 : (by_mass ? inv_mass_[i] : 1.0);
+    grid_.keep_cells(kCellHysteresis);
     bodies_.body.resize(n);
     bodies_.id.resize(n);
     bodies_.walls = collisions_ && collisions_->window;
