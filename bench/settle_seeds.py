@@ -8,9 +8,11 @@ and how many seeds end below a bound, are the figures to compare (docs/physics.m
 
     python3 bench/settle_seeds.py build/release/verletbox scenes/pile_5k.toml --seeds 1-24
     python3 bench/settle_seeds.py build/release/verletbox scenes/pile_5k.toml --substeps 16
+    python3 bench/settle_seeds.py build/release/verletbox scenes/pile_5k.toml --sweeps 3
 
 Each seed is a copy of the scene in a temporary folder with every `seed = …` line set to it
-(and `substeps = …` with --substeps); runs go two at a time, one thread each.
+(and `substeps = …` with --substeps; with --sweeps a `velocity_sweeps` line under
+`[collisions]`); runs go two at a time, one thread each.
 """
 import argparse
 import concurrent.futures
@@ -38,6 +40,7 @@ def main():
     ap.add_argument("--seeds", default="1-8", help="e.g. 1-24 or 1,3,5 (default 1-8)")
     ap.add_argument("--seconds", type=float, default=30.0, help="simulated time (default 30)")
     ap.add_argument("--substeps", type=int, help="override the scene's substeps")
+    ap.add_argument("--sweeps", type=int, help="set [collisions] velocity_sweeps")
     ap.add_argument("--bound", type=float, default=1e-6, help="J a circle to count seeds below")
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
@@ -50,6 +53,12 @@ def main():
         text, n = re.subn(r"^(\s*substeps\s*=\s*)\d+", rf"\g<1>{args.substeps}", text, flags=re.M)
         if n != 1:
             ap.error(f"{args.scene}: --substeps needs exactly one 'substeps = …' line")
+    if args.sweeps:
+        if re.search(r"^\s*velocity_sweeps\s*=", text, re.M):
+            ap.error(f"{args.scene}: has a 'velocity_sweeps = …' line already")
+        text, n = re.subn(r"^(\[collisions\][^\n]*\n)", rf"\g<1>velocity_sweeps = {args.sweeps}\n", text, flags=re.M)
+        if n != 1:
+            ap.error(f"{args.scene}: --sweeps needs exactly one '[collisions]' line")
     frames = round(args.seconds * fps)
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -67,6 +76,7 @@ def main():
             results = list(pool.map(run, seeds))
 
     label = f"{args.scene}" + (f", {args.substeps} substeps" if args.substeps else "")
+    label += f", {args.sweeps} velocity sweeps" if args.sweeps else ""
     print(f"{label}: {args.seconds:g} s, J a circle over the last second, {len(seeds)} seeds")
     for seed, (ke, ms) in zip(seeds, results):
         print(f"  seed {seed:3d}  {ke:.2e}  ({ms:.2f} ms/frame)")

@@ -490,7 +490,8 @@ TEST(Contacts, CheckWarnsAboutEqualSplitWithUnequalMasses) {
     for (const Advisory& a : advisories(s)) EXPECT_EQ(a.text.find("split"), std::string::npos) << a.text;
 }
 
-// `check` says what contacts do: the response, and the scene's restitution and friction.
+// `check` says what contacts do: the response, the scene's restitution and friction, and the
+// velocity sweeps a step when there are more than one.
 TEST(Contacts, CheckDescribesRestitutionAndFriction) {
     auto line = [](const Scene& s) {
         for (const std::string& l : describe(s))
@@ -502,6 +503,10 @@ TEST(Contacts, CheckDescribesRestitutionAndFriction) {
     Scene slides = shipped("drop.toml");
     slides.collisions->response = ContactResponse::positions;
     EXPECT_NE(line(slides).find("response positions"), std::string::npos);
+    Scene swept = shipped("drop.toml");
+    EXPECT_EQ(line(swept).find("velocity sweeps"), std::string::npos);
+    swept.collisions->velocity_sweeps = 3;
+    EXPECT_NE(line(swept).find("; 3 velocity sweeps a step"), std::string::npos);
 }
 
 } // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "contact.h"
 #include "grid.h"
@@ -325,8 +326,8 @@ TEST(Contact, ListedPairsGiveTheGridWalksResult) {
             for (std::size_t k = 0; k < n; ++k) // the push's speed, as the Solver adds it
                 out.m[k].vx += (out.b.body[k].x - start[2 * k]) / p.h,
                     out.m[k].vy += (out.b.body[k].y - start[2 * k + 1]) / p.h;
-            std::vector<std::vector<BodyPair>> bounces;
-            velocity_pass(grid, listed ? &lists : nullptr, out.b, out.m, p, bounces, pool);
+            VelocityScratch scratch;
+            velocity_pass(grid, listed ? &lists : nullptr, out.b, out.m, p, scratch, pool);
             if (listed) {
                 std::size_t listed_pairs = 0;
                 for (const auto& list : lists.parity[0]) listed_pairs += list.size();
@@ -345,6 +346,65 @@ TEST(Contact, ListedPairsGiveTheGridWalksResult) {
                 ASSERT_EQ(list.m[k].vy, walk.m[k].vy) << "material " << with_material << ", body " << k;
             }
         }
+    }
+}
+
+// More velocity sweeps (ContactParams::sweeps) never add energy and converge on the answer.
+// A column of 8 equal circles standing touching on the floor, at rest before the passes
+// (ṽ = 0), that a position pass has pushed up, the k-th at (k + 1) × 0.1 m/s: every contact
+// keeps at most ṽₙ = 0, so the answer is the whole column at rest. Each sweep's contact is a
+// projection, in the mass metric, onto a convex set holding v = 0 (vₙ ≤ ṽₙ with ṽₙ ≥ 0), so
+// the kinetic energy can only fall from sweep to sweep (bound: 1e-15 J of rounding). One sweep
+// leaves most of the push in the column (measured 94 %), the hop of docs/physics.md
+// "Contacts"; a sweep hands it on by about one contact, so 64 leave 0.7 % and 1024 less than
+// 1e-9 of it (measured 3e-35). The result is the same for 1 and 3 threads, bit for bit.
+TEST(Contact, VelocitySweepsNeverAddEnergyAndBringAPushedColumnToRest) {
+    RelaxBodies column;
+    column.walls = true;
+    column.width = 10.0;
+    column.height = 20.0;
+    for (int k = 0; k < 8; ++k) {
+        column.body.push_back({5.0, 0.5 + k, 0.5, 1.0});
+        column.id.push_back(static_cast<std::uint32_t>(k));
+    }
+    UniformGrid grid;
+    const RelaxBodies sorted = in_grid_order(column, grid, 1.0);
+    auto energy = [](const std::vector<Motion>& m) {
+        double e = 0.0;
+        for (const Motion& v : m) e += 0.5 * (v.vx * v.vx + v.vy * v.vy);
+        return e;
+    };
+    auto solve = [&](int sweeps, unsigned threads) {
+        ThreadPool pool(threads);
+        RelaxBodies b = sorted; // in_grid_order keeps the circles, not the walls
+        b.walls = true, b.width = column.width, b.height = column.height;
+        clamp_to_window(b, b.width, b.height, pool); // flags the circle on the floor
+        std::vector<Motion> m(b.size());
+        for (std::size_t k = 0; k < b.size(); ++k) m[k] = {0.0, 0.1 * (b.id[k] + 1), 0.0, 0.0};
+        ContactParams p;
+        p.h = 1.0 / 480.0;
+        p.sweeps = sweeps;
+        VelocityScratch scratch;
+        velocity_pass(grid, nullptr, b, m, p, scratch, pool);
+        return m;
+    };
+    double before = 0.0;
+    for (int k = 0; k < 8; ++k) before += 0.5 * 0.01 * (k + 1) * (k + 1);
+    double last = before;
+    for (const int sweeps : {1, 2, 4, 8, 16, 32, 64, 256, 1024}) {
+        const std::vector<Motion> m = solve(sweeps, 1);
+        const double e = energy(m);
+        EXPECT_LE(e, last + 1e-15) << sweeps << " sweeps";
+        if (sweeps == 1) {
+            EXPECT_GT(e, 0.1 * before); // one sweep leaves the column moving
+        }
+        if (sweeps == 1024) {
+            EXPECT_LT(e, 1e-9 * before);
+        }
+        const std::vector<Motion> m3 = solve(sweeps, 3);
+        for (std::size_t k = 0; k < m.size(); ++k) ASSERT_EQ(m[k].vy, m3[k].vy) << sweeps << " sweeps, body " << k;
+        std::printf("%d sweeps: %.3g of the column's kinetic energy left\n", sweeps, e / before);
+        last = e;
     }
 }
 

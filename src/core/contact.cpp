@@ -50,7 +50,7 @@ inline bool in_contact(const Body& P, const Body& Q, double d2) {
 /// material, tangential) relative velocity set. `Material` false: e = μ = 0 for every circle.
 template <bool kMaterial>
 inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::size_t i, std::size_t j,
-                         std::vector<BodyPair>* bounces) {
+                         std::vector<BodyPair>* bounces, std::vector<ContactRow>* rows) {
     Body& P = b.body[i];
     Body& Q = b.body[j];
     const double dx = Q.x - P.x, dy = Q.y - P.y;
@@ -90,6 +90,10 @@ inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactPa
     const double si = P.w / wsum, sj = Q.w / wsum;
     a.vx -= si * dvn * nx, a.vy -= si * dvn * ny;
     c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
+    // Solved again in the later sweeps, unless it bounced (settle_bounces has the last word
+    // on a bounced pair's velocities).
+    if (rows && !(kMaterial && is_bounce(an, e, p.threshold)))
+        rows->push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), nx, ny, si, sj, an});
     if constexpr (kMaterial) {
         // A bounce is a collision of its own: the contacts met after it in this pass see the
         // approach it leaves (pairwise collisions one after the other, each keeping energy at
@@ -125,6 +129,17 @@ inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactPa
             Q.x += sj * hx, Q.y += sj * hy;
         }
     }
+}
+
+// A later iteration over one contact: its normal velocity set again from its approach, as the
+// first sweep set it (a bounced pair is not among the rows, so e plays no part).
+inline void solve_row(std::vector<Motion>& m, const ContactRow& r) {
+    Motion& a = m[r.i];
+    Motion& c = m[r.j];
+    const double vn = r.nx * (c.vx - a.vx) + r.ny * (c.vy - a.vy);
+    const double dvn = inelastic_change(vn, r.an);
+    a.vx -= r.si * dvn * r.nx, a.vy -= r.si * dvn * r.ny;
+    c.vx += r.sj * dvn * r.nx, c.vy += r.sj * dvn * r.ny;
 }
 
 // One wall: the circle touches it when within kContactTolerance of its radius; n points into
@@ -223,19 +238,19 @@ void walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, Threa
 // the forward neighbours (x+1, y), (x-1, y+1), (x, y+1), (x+1, y+1). Touches rows y and y+1.
 template <bool kMaterial>
 void pairs_in_row(const UniformGrid& g, RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, int cy,
-                  std::vector<BodyPair>* bounces) {
+                  std::vector<BodyPair>* bounces, std::vector<ContactRow>* rows) {
     const auto start = g.cell_start();
     const int nx = g.nx(), ny = g.ny();
     for (int cx = 0; cx < nx; ++cx) {
         const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
         for (std::size_t i = start[c]; i < start[c + 1]; ++i) {
             const std::size_t same_hi = start[c + (cx + 1 < nx ? 2 : 1)];
-            for (std::size_t j = i + 1; j < same_hi; ++j) contact_pair<kMaterial>(b, m, p, i, j, bounces);
+            for (std::size_t j = i + 1; j < same_hi; ++j) contact_pair<kMaterial>(b, m, p, i, j, bounces, rows);
             if (cy + 1 < ny) {
                 const std::size_t row = static_cast<std::size_t>(cy + 1) * nx;
                 const std::size_t lo = start[row + std::max(cx - 1, 0)];
                 const std::size_t hi = start[row + std::min(cx + 1, nx - 1) + 1];
-                for (std::size_t j = lo; j < hi; ++j) contact_pair<kMaterial>(b, m, p, i, j, bounces);
+                for (std::size_t j = lo; j < hi; ++j) contact_pair<kMaterial>(b, m, p, i, j, bounces, rows);
             }
         }
     }
@@ -313,9 +328,9 @@ void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, const ContactP
 // pair apart now may still have bounced, and each is looked at in turn.
 template <bool kMaterial>
 void listed_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, const std::vector<BodyPair>& list,
-                  std::vector<BodyPair>* bounced) {
+                  std::vector<BodyPair>* bounced, std::vector<ContactRow>* rows) {
     if constexpr (kMaterial) {
-        for (const BodyPair& q : list) contact_pair<true>(b, m, p, q.i, q.j, bounced);
+        for (const BodyPair& q : list) contact_pair<true>(b, m, p, q.i, q.j, bounced, rows);
     } else {
         thread_local std::vector<BodyPair> touching; // one a worker, as long as the longest list
         touching.resize(list.size());
@@ -327,46 +342,68 @@ void listed_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p
             touching[n] = q;
             n += in_contact(P, Q, dx * dx + dy * dy);
         }
-        for (std::size_t k = 0; k < n; ++k) contact_pair<false>(b, m, p, touching[k].i, touching[k].j, nullptr);
+        for (std::size_t k = 0; k < n; ++k) contact_pair<false>(b, m, p, touching[k].i, touching[k].j, nullptr, rows);
     }
 }
 
 template <bool kMaterial>
 void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std::vector<Motion>& m,
-          const ContactParams& p, std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool) {
+          const ContactParams& p, VelocityScratch& scratch, ThreadPool& pool) {
+    std::vector<std::vector<BodyPair>>& bounces = scratch.bounces;
+    const bool again = p.sweeps > 1;
     if (b.walls) walls<kMaterial>(b, m, p, pool);
-    // Task t's pairs, `visit(list of bounced pairs)`. With material, the bounced pairs are
+    // Task t's pairs, `visit(list of bounced pairs, rows)`. With material, the bounced pairs are
     // gathered in a vector on the task's own stack and moved back: the per-task vectors'
-    // records share cache lines, which a push_back to each would bounce between cores.
-    auto with_bounces = [&](std::size_t t, auto&& visit) {
-        if constexpr (kMaterial) {
-            std::vector<BodyPair> bounced = std::move(bounces[t]);
-            visit(&bounced);
-            bounces[t] = std::move(bounced);
-        } else {
-            visit(nullptr);
+    // records share cache lines, which a push_back to each would bounce between cores. The
+    // rows for the later sweeps are filled the same way.
+    auto with_lists = [&](int parity, std::size_t t, auto&& visit) {
+        std::vector<ContactRow> rows;
+        if (again) {
+            rows = std::move(scratch.rows[parity][t]);
+            rows.clear();
         }
+        std::vector<BodyPair> bounced;
+        if constexpr (kMaterial) bounced = std::move(bounces[t]);
+        visit(kMaterial ? &bounced : nullptr, again ? &rows : nullptr);
+        if constexpr (kMaterial) bounces[t] = std::move(bounced);
+        if (again) scratch.rows[parity][t] = std::move(rows);
     };
     for (int parity = 0; parity < 2; ++parity) {
         if (listed) { // the pairs the position pass listed, in its order
             const std::vector<std::vector<BodyPair>>& lists = listed->parity[parity];
             if constexpr (kMaterial)
                 if (bounces.size() < lists.size()) bounces.resize(lists.size());
+            if (again) scratch.rows[parity].resize(lists.size());
             pool.run(lists.size(), [&](std::size_t t) {
-                with_bounces(
-                    t, [&](std::vector<BodyPair>* bounced) { listed_pairs<kMaterial>(b, m, p, lists[t], bounced); });
+                with_lists(parity, t, [&](std::vector<BodyPair>* bounced, std::vector<ContactRow>* rows) {
+                    listed_pairs<kMaterial>(b, m, p, lists[t], bounced, rows);
+                });
             });
             continue;
         }
         const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
         if constexpr (kMaterial)
             if (bounces.size() < blocks.size() / 2) bounces.resize(blocks.size() / 2);
+        if (again) scratch.rows[parity].resize(blocks.size() / 2);
         pool.run(blocks.size() / 2, [&](std::size_t t) {
-            with_bounces(t, [&](std::vector<BodyPair>* bounced) {
+            with_lists(parity, t, [&](std::vector<BodyPair>* bounced, std::vector<ContactRow>* rows) {
                 for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2)
-                    pairs_in_row<kMaterial>(g, b, m, p, y, bounced);
+                    pairs_in_row<kMaterial>(g, b, m, p, y, bounced, rows);
             });
         });
+    }
+    // The later sweeps: the same contacts in the same order (rows of one parity in
+    // parallel), then the walls' normals. One sweep hands a push on by one contact; a column
+    // of circles that the position pass pushed out of a deep overlap keeps most of that push
+    // as speed after one sweep (docs/physics.md "Contacts").
+    for (int sweep = 1; sweep < p.sweeps; ++sweep) {
+        for (int parity = 0; parity < 2; ++parity) {
+            const std::vector<std::vector<ContactRow>>& rows = scratch.rows[parity];
+            pool.run(rows.size(), [&](std::size_t t) {
+                for (const ContactRow& r : rows[t]) solve_row(m, r);
+            });
+        }
+        if (b.walls) walls<kMaterial, false>(b, m, p, pool);
     }
     if constexpr (kMaterial) {
         for (std::size_t t = 1; t < bounces.size(); ++t) {
@@ -382,11 +419,11 @@ void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std:
 } // namespace
 
 void velocity_pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std::vector<Motion>& m,
-                   const ContactParams& p, std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool) {
+                   const ContactParams& p, VelocityScratch& scratch, ThreadPool& pool) {
     if (p.material)
-        pass<true>(g, listed, b, m, p, bounces, pool);
+        pass<true>(g, listed, b, m, p, scratch, pool);
     else
-        pass<false>(g, listed, b, m, p, bounces, pool);
+        pass<false>(g, listed, b, m, p, scratch, pool);
 }
 
 void velocity_pass_all_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, bool circles) {
@@ -394,9 +431,14 @@ void velocity_pass_all_pairs(RelaxBodies& b, std::vector<Motion>& m, const Conta
     std::vector<BodyPair> bounces;
     auto run = [&](auto material) {
         constexpr bool kMaterial = decltype(material)::value;
+        std::vector<ContactRow> rows;
         if (b.walls) walls<kMaterial, kMaterial>(b, m, p, one);
         for (std::size_t i = 0; circles && i < b.size(); ++i)
-            for (std::size_t j = i + 1; j < b.size(); ++j) contact_pair<kMaterial>(b, m, p, i, j, &bounces);
+            for (std::size_t j = i + 1; j < b.size(); ++j) contact_pair<kMaterial>(b, m, p, i, j, &bounces, &rows);
+        for (int sweep = 1; sweep < p.sweeps; ++sweep) {
+            for (const ContactRow& r : rows) solve_row(m, r);
+            if (b.walls) walls<kMaterial, false>(b, m, p, one);
+        }
         settle_bounces(b, m, p, bounces);
         if (b.walls) walls<kMaterial, false>(b, m, p, one);
     };

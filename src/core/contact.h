@@ -43,7 +43,23 @@ struct Material {
     double e = 0.0, mu = 0.0;
 };
 
+/// A contact as the velocity pass's later sweeps see it: the pair, its unit normal from i
+/// to j, the shares sᵢ = wᵢ/(wᵢ + wⱼ), sⱼ, and its approach ṽₙ, none of which changes between
+/// sweeps (the positions do not move), so a sweep is a dot product and two updates.
+struct ContactRow {
+    std::uint32_t i, j;
+    double nx, ny, si, sj, an;
+};
+
+/// The velocity pass's scratch space, kept from step to step: per task, the pairs that bounced,
+/// and per parity the rows that the later sweeps solve again.
+struct VelocityScratch {
+    std::vector<std::vector<BodyPair>> bounces;
+    std::vector<std::vector<ContactRow>> rows[2];
+};
+
 struct ContactParams {
+    int sweeps = 1;                     // sweeps over the contacts' normal velocities ([collisions] velocity_sweeps)
     double threshold = 1.0;             // m/s: approaches slower than this do not bounce
     double wall_e = 0.0, wall_mu = 0.0; // the window's walls
     double h = 0.0;                     // the step, s (a bounce off a wall mirrors its depth)
@@ -58,9 +74,10 @@ struct ContactParams {
 /// Deterministic for any thread count, in the Gauss–Seidel relaxation's order (even rows, then
 /// odd rows). With `listed`, the pairs the last Gauss–Seidel pass listed are the candidates
 /// (the same order; see kContactListMargin); without, the grid is walked again.
-/// `bounces` is scratch space (one list per task) for the pairs that bounced.
+/// With p.sweeps > 1 the normal velocities of the contacts that did not bounce are solved
+/// again, p.sweeps − 1 more times, in the same order, before the bounces are settled.
 void velocity_pass(const UniformGrid& grid, const ContactLists* listed, RelaxBodies& b, std::vector<Motion>& m,
-                   const ContactParams& p, std::vector<std::vector<BodyPair>>& bounces, ThreadPool& pool);
+                   const ContactParams& p, VelocityScratch& scratch, ThreadPool& pool);
 
 /// The same over all pairs i < j in index order (the all-pairs broad phase); with `circles`
 /// false, the walls only.

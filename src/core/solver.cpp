@@ -60,6 +60,7 @@ Solver::Solver(const WorldDef& def, unsigned threads)
     bodies_.width = width_;
     bodies_.height = height_;
     if (collisions_) {
+        contact_.sweeps = collisions_->velocity_sweeps;
         contact_.threshold = collisions_->restitution_threshold;
         contact_.wall_e = collisions_->wall_restitution;
         contact_.wall_mu = collisions_->wall_friction;
@@ -239,7 +240,8 @@ void Solver::solve_contact_velocities() {
         }
     });
     if (collisions_->circles && collisions_->broad_phase == BroadPhase::grid)
-        velocity_pass(grid_, contacts_listed_ ? &contacts_ : nullptr, bodies_, motion_, contact_, bounces_, *pool_);
+        velocity_pass(grid_, contacts_listed_ ? &contacts_ : nullptr, bodies_, motion_, contact_, velocity_scratch_,
+                      *pool_);
     else
         velocity_pass_all_pairs(bodies_, motion_, contact_, collisions_->circles);
 }

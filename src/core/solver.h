@@ -93,14 +93,14 @@ private:
     std::unique_ptr<ThreadPool> pool_;
     UniformGrid grid_;
     RelaxBodies bodies_;
-    ContactLists contacts_;                      // velocity pass: the pairs the last Gauss–Seidel pass listed
-    bool contacts_listed_ = false;               // this step's relaxation filled contacts_
-    std::vector<Motion> motion_;                 // velocity pass: per body in grid order
-    std::vector<double> start_;                  // velocity pass: centres before the position passes, grid order
-    std::vector<std::uint8_t> at_wall_;          // velocity pass: a wall acted on the body this step, grid order
-    std::vector<std::vector<BodyPair>> bounces_; // velocity pass: the pairs that bounced, per task
-    std::vector<Material> material_;             // per particle id; empty when every e and μ is 0
-    std::vector<Material> material_k_;           // material_ in grid order, for the pass
+    ContactLists contacts_;             // velocity pass: the pairs the last Gauss–Seidel pass listed
+    bool contacts_listed_ = false;      // this step's relaxation filled contacts_
+    std::vector<Motion> motion_;        // velocity pass: per body in grid order
+    std::vector<double> start_;         // velocity pass: centres before the position passes, grid order
+    std::vector<std::uint8_t> at_wall_; // velocity pass: a wall acted on the body this step, grid order
+    VelocityScratch velocity_scratch_;  // velocity pass: bounced pairs and rows, per task
+    std::vector<Material> material_;    // per particle id; empty when every e and μ is 0
+    std::vector<Material> material_k_;  // material_ in grid order, for the pass
     ContactParams contact_;
     ImpulseMemory impulses_[2]; // the impulse pass: the last pass's, and the one being written
 };

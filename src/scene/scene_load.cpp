@@ -288,6 +288,7 @@ void read_collisions(Fields& top, Scene& s) {
     if (!f) return;
     CollisionDef c;
     c.passes = static_cast<int>(f->integer("passes", 1, 1, 1000));
+    c.velocity_sweeps = static_cast<int>(f->integer("velocity_sweeps", c.velocity_sweeps, 1, 1000));
     c.mode = f->choice_of("mode", RelaxMode::gauss_seidel);
     c.split = f->choice_of("split", MassSplit::mass);
     c.response = f->choice_of("response", ContactResponse::velocity);
