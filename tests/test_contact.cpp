@@ -350,8 +350,9 @@ TEST(Contacts, ABounceRubsAsCoulombSays) {
     }
 }
 
-// Passivity: on every shipped scene with collisions and no wind, the total energy (kinetic +
-// gravity + springs) never rises above its start at any frame (over at most 4 s) by more than
+// Passivity: on every shipped scene with collisions and no wind (as it is, warm-started, and with
+// 3 velocity sweeps), the total energy (kinetic + gravity + springs) never rises above its
+// start at any frame (over at most 4 s) by more than
 // the reading's own error: the velocity reported with collisions is the first-order
 // (x − x_prev)/h, the velocity half a step back, so the kinetic energy read off it differs
 // from the energy at t by up to m |v| |g| h/2 a circle; the bound is twice the sum of that,
@@ -382,6 +383,9 @@ TEST(Contacts, ShippedScenesNeverGainEnergy) {
         if (entry.path().filename() == "hard_outside.toml") continue;
         expect_never_gains_energy(warm_started(s, false), entry.path().filename().string());
         expect_never_gains_energy(warm_started(s, true), entry.path().filename().string() + ", warm-started");
+        Scene swept = s;
+        swept.collisions->velocity_sweeps = 3;
+        expect_never_gains_energy(swept, entry.path().filename().string() + ", 3 velocity sweeps");
         ++checked;
     }
     EXPECT_GE(checked, 15);
