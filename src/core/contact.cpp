@@ -75,11 +75,13 @@ inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactPa
     const double vn = nx * (c.vx - a.vx) + ny * (c.vy - a.vy);
     const double an = nx * (c.ax - a.ax) + ny * (c.ay - a.ay);
     double e = 0.0, mu = 0.0;
+    bool bounce = false;
     if constexpr (kMaterial) {
         const Material& mi = (*p.material)[i];
         const Material& mj = (*p.material)[j];
         e = std::max(mi.e, mj.e);
-        if (!touching && !is_bounce(an, e, p.threshold)) return; // apart, and no bounce
+        bounce = is_bounce(an, e, p.threshold);
+        if (!touching && !bounce) return; // apart, and no bounce
         mu = std::sqrt(mi.mu * mj.mu);
     }
     double dvn;
@@ -92,27 +94,24 @@ inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactPa
     c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
     // Solved again in the later sweeps, unless it bounced (settle_bounces has the last word
     // on a bounced pair's velocities).
-    if (rows && !(kMaterial && is_bounce(an, e, p.threshold)))
+    if (rows && !bounce)
         rows->push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), nx, ny, si, sj, an});
     if constexpr (kMaterial) {
         // A bounce is a collision of its own: the contacts met after it in this pass see the
         // approach it leaves (pairwise collisions one after the other, each keeping energy at
         // e = 1), and the pair goes on the list whose pushes are taken back in full.
-        if (is_bounce(an, e, p.threshold)) {
+        if (bounce) {
             const double da = -(1.0 + e) * an;
             a.ax -= si * da * nx, a.ay -= si * da * ny;
             c.ax += sj * da * nx, c.ay += sj * da * ny;
             bounces->push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
         }
-    }
-    if constexpr (kMaterial) {
         if (mu > 0.0) {
             // Coulomb: the tangential relative speed goes, up to μ times the normal change,
             // target − ṽₙ (at a bounce (1 + e)|ṽₙ|). A bounced pair leaves with ṽ's relative
             // velocity and its cluster's common push (settle_bounces), so its friction acts on
             // ṽ's tangential speed and goes into ṽ as the bounce's impulse did; it goes into v
             // as well, which leaves the push v − ṽ as it was.
-            const bool bounce = is_bounce(an, e, p.threshold);
             const double tx = -ny, ty = nx;
             const double vt =
                 bounce ? tx * (c.ax - a.ax) + ty * (c.ay - a.ay) : tx * (c.vx - a.vx) + ty * (c.vy - a.vy);
@@ -131,7 +130,7 @@ inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactPa
     }
 }
 
-// A later iteration over one contact: its normal velocity set again from its approach, as the
+// A later sweep over one contact: its normal velocity set again from its approach, as the
 // first sweep set it (a bounced pair is not among the rows, so e plays no part).
 inline void solve_row(std::vector<Motion>& m, const ContactRow& r) {
     Motion& a = m[r.i];
@@ -434,7 +433,8 @@ void velocity_pass_all_pairs(RelaxBodies& b, std::vector<Motion>& m, const Conta
         std::vector<ContactRow> rows;
         if (b.walls) walls<kMaterial, kMaterial>(b, m, p, one);
         for (std::size_t i = 0; circles && i < b.size(); ++i)
-            for (std::size_t j = i + 1; j < b.size(); ++j) contact_pair<kMaterial>(b, m, p, i, j, &bounces, &rows);
+            for (std::size_t j = i + 1; j < b.size(); ++j)
+                contact_pair<kMaterial>(b, m, p, i, j, &bounces, p.sweeps > 1 ? &rows : nullptr);
         for (int sweep = 1; sweep < p.sweeps; ++sweep) {
             for (const ContactRow& r : rows) solve_row(m, r);
             if (b.walls) walls<kMaterial, false>(b, m, p, one);
