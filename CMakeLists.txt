@@ -98,7 +98,7 @@ function(verletbox_layer name)
 endfunction()
 
 verletbox_layer(core
-  SOURCES src/core/contact.cpp src/core/forces.cpp src/core/grid.cpp src/core/integrators.cpp
+  SOURCES src/core/contact.cpp src/core/forces.cpp src/core/grid.cpp src/core/integrators.cpp src/core/kernels.cpp
           src/core/impulse.cpp src/core/pendulum.cpp src/core/relax.cpp src/core/solver.cpp src/core/thread_pool.cpp
           src/core/world.cpp
   PUBLIC Threads::Threads

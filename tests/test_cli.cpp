@@ -130,6 +130,24 @@ TEST_F(Cli, BenchPrintsCsvRows) {
     EXPECT_EQ(run("bench " + vbx::test::scene_path("pendulum_10.toml")).code, 2);
 }
 
+// bench --kernels: the baseline loops give the accuracy columns of the default (the best this
+// CPU runs), and an unknown name is a bad flag.
+TEST_F(Cli, BenchKernelsChangeSpeedOnly) {
+    auto accuracy = [&](const std::string& flag) {
+        const Result r = run("bench " + vbx::test::scene_path("galton.toml") + " --frames 20 --threads 1" + flag);
+        EXPECT_EQ(r.code, 0) << r.out;
+        const std::size_t row = r.out.find('\n') + 1;
+        std::string line = r.out.substr(row, r.out.find('\n', row) - row);
+        std::size_t at = line.size();
+        for (int c = 0; c < 4; ++c) at = line.rfind(',', at - 1);
+        return line.substr(at);
+    };
+    const std::string best = accuracy("");
+    EXPECT_EQ(accuracy(" --kernels baseline"), best);
+    EXPECT_GT(best.size(), 4u) << best;
+    EXPECT_EQ(run("bench " + vbx::test::scene_path("galton.toml") + " --kernels avx9").code, 2);
+}
+
 std::vector<std::string> files(const fs::path& dir) {
     std::vector<std::string> out;
     if (!fs::exists(dir)) return out;

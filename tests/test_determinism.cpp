@@ -1,12 +1,15 @@
-// Determinism (docs/architecture.md "Determinism"): every scene below, run with 1, 2, 3 and 8 threads, ends in
-// the same state to the last bit, and that state is pinned. A change in any bit of any position
+// Determinism (docs/architecture.md "Determinism"): every scene below, run with 1, 2, 3 and 8 threads, and
+// on the baseline kernels as well as the best this CPU runs (verletbox/kernels.h), ends in the
+// same state to the last bit, and that state is pinned. A change in any bit of any position
 // or velocity changes the hash; a commit that changes one on purpose says why and pastes the
 // printed value.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <functional>
 #include <string>
 
+#include <verletbox/kernels.h>
 #include <verletbox/scene_load.h>
 
 #include "simulation.h"
@@ -56,7 +59,13 @@ const Case kCases[] = {
 
 class Determinism : public ::testing::TestWithParam<Case> {};
 
-TEST_P(Determinism, SameStateForAnyThreadCountAndPinned) {
+// The kernels in use for the life of a scope, then the best again.
+struct KernelsInUse {
+    explicit KernelsInUse(Kernels k) { use_kernels(k); }
+    ~KernelsInUse() { use_kernels(best_kernels()); }
+};
+
+TEST_P(Determinism, SameStateForAnyThreadCountAndKernelsAndPinned) {
     const Case& c = GetParam();
     Scene s = load_scene_file(test::scene_path(c.file));
     if (c.duration > 0.0) s.duration = c.duration;
@@ -67,6 +76,15 @@ TEST_P(Determinism, SameStateForAnyThreadCountAndPinned) {
     for (unsigned t : {2u, 3u, 8u}) {
         o.threads = t;
         EXPECT_EQ(run_scene(s, o).state_hash, one) << c.name << ", " << t << " threads";
+    }
+    // The same loops compiled for another instruction set: no FMA is formed and no sum is
+    // reordered, so every operation rounds as in baseline x86-64.
+    if (best_kernels() != Kernels::baseline) {
+        const KernelsInUse baseline(Kernels::baseline);
+        o.threads = 2;
+        EXPECT_EQ(run_scene(s, o).state_hash, one) << c.name << ", baseline kernels";
+    } else {
+        std::printf("%s: this CPU runs only the baseline kernels; the other set is not compared\n", c.name.c_str());
     }
     EXPECT_EQ(one, c.pinned) << c.name << " state_hash is now " << one;
 }

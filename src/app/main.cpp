@@ -22,6 +22,7 @@
 #include <verletbox/errors.h>
 #include <verletbox/golden.h>
 #include <verletbox/image_diff.h>
+#include <verletbox/kernels.h>
 #include <verletbox/render.h>
 #include <verletbox/scene_load.h>
 
@@ -274,6 +275,7 @@ struct BenchArgs {
     std::vector<unsigned> threads; // empty: all hardware threads
     int repeat = 1;
     bool box2d = false;
+    std::optional<vbx::Kernels> kernels; // default: the best this CPU runs
 };
 
 int bench(const BenchArgs& args) {
@@ -284,6 +286,14 @@ int bench(const BenchArgs& args) {
     }
     std::vector<unsigned> counts = args.threads;
     if (counts.empty()) counts.push_back(vbx::ThreadPool::hardware_threads());
+    if (args.kernels) {
+        try {
+            vbx::use_kernels(*args.kernels);
+        } catch (const std::invalid_argument& e) {
+            fmt::print(stderr, "bench: --kernels {}\n", e.what());
+            return kExitScene; // bad flags
+        }
+    }
     if (args.box2d) {
         if (const std::string why = vbx::box2d_unsupported(scene); !why.empty()) {
             fmt::print(stderr, "{}: not comparable with Box2D: {}\n", args.scene, why);
@@ -395,7 +405,8 @@ int main(int argc, char** argv) {
                "  verletbox golden check golden.toml\n"
                "verletbox COMMAND --help lists a command's flags, with examples.");
     app.set_version_flag("--version",
-                         std::string("verletbox ") + VERLETBOX_VERSION + " (commit " + VERLETBOX_COMMIT + ")",
+                         std::string("verletbox ") + VERLETBOX_VERSION + " (commit " + VERLETBOX_COMMIT + "; kernels " +
+                             std::string(vbx::name_of(vbx::best_kernels())) + ")",
                          "Print the version and the commit it was built from");
 
     std::string check_path;
@@ -488,6 +499,15 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 1000))
         ->option_text("N");
     bench_cmd->add_flag("--box2d", bench_args.box2d, "Time Box2D 2.4.1 on the same scene after each run");
+    {
+        std::map<std::string, vbx::Kernels> names;
+        for (std::string_view n : vbx::names_of<vbx::Kernels>()) names.emplace(n, *vbx::from_name<vbx::Kernels>(n));
+        bench_cmd
+            ->add_option("--kernels", bench_args.kernels,
+                         "Instruction set of the hot loops (default: the best this CPU runs; same results)")
+            ->transform(CLI::CheckedTransformer(names))
+            ->option_text("baseline|x86-64-v3");
+    }
 
     std::string compare_scene, compare_out, compare_json;
     std::int64_t compare_frames = 0;

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "constants.h"
+#include "kernels.h"
 
 namespace vbx {
 
@@ -218,18 +219,21 @@ bool circle_walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p
 template <bool kMaterial, bool kFriction = kMaterial>
 void walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, ThreadPool& pool) {
     if constexpr (!kMaterial) {
-        for_each_touching_wall(b, [&](std::size_t k) { circle_walls<false, false>(b, m, p, k); });
+        with_kernels(
+            [&] { for_each_touching_wall(b, [&](std::size_t k) { circle_walls<false, false>(b, m, p, k); }); });
         return;
     }
     const std::size_t n = b.size();
     const std::size_t tasks = std::min<std::size_t>(std::max<std::size_t>(1, n / kChunkGrain), pool.threads());
     pool.run(tasks, [&](std::size_t t) {
-        const std::size_t end = (t + 1) * n / tasks; // held: the flag's byte store may alias n
-        for (std::size_t k = t * n / tasks; k < end; ++k) {
-            if (b.body[k].w <= 0.0) continue;
-            const bool met = circle_walls<kMaterial, kFriction>(b, m, p, k);
-            if constexpr (kMaterial && kFriction) p.at_wall[k] = met;
-        }
+        with_kernels([&] {
+            const std::size_t end = (t + 1) * n / tasks; // held: the flag's byte store may alias n
+            for (std::size_t k = t * n / tasks; k < end; ++k) {
+                if (b.body[k].w <= 0.0) continue;
+                const bool met = circle_walls<kMaterial, kFriction>(b, m, p, k);
+                if constexpr (kMaterial && kFriction) p.at_wall[k] = met;
+            }
+        });
     });
 }
 
@@ -363,7 +367,7 @@ void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std:
         }
         std::vector<BodyPair> bounced;
         if constexpr (kMaterial) bounced = std::move(bounces[t]);
-        visit(kMaterial ? &bounced : nullptr, again ? &rows : nullptr);
+        with_kernels([&] { visit(kMaterial ? &bounced : nullptr, again ? &rows : nullptr); });
         if constexpr (kMaterial) bounces[t] = std::move(bounced);
         if (again) scratch.rows[parity][t] = std::move(rows);
     };
@@ -399,7 +403,9 @@ void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std:
         for (int parity = 0; parity < 2; ++parity) {
             const std::vector<std::vector<ContactRow>>& rows = scratch.rows[parity];
             pool.run(rows.size(), [&](std::size_t t) {
-                for (const ContactRow& r : rows[t]) solve_row(m, r);
+                with_kernels([&] {
+                    for (const ContactRow& r : rows[t]) solve_row(m, r);
+                });
             });
         }
         if (b.walls) walls<kMaterial, false>(b, m, p, pool);

@@ -1,6 +1,7 @@
 #include "grid.h"
 
 #include "constants.h"
+#include "kernels.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +14,9 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
         pool ? std::min<std::size_t>(pool->threads(), std::max<std::size_t>(1, n / kChunkGrain)) : 1;
     auto run = [&](auto&& fn) {
         if (tasks > 1)
-            pool->run(tasks, [&](std::size_t t) { fn(t, t * n / tasks, (t + 1) * n / tasks); });
+            pool->run(tasks, [&](std::size_t t) { with_kernels([&] { fn(t, t * n / tasks, (t + 1) * n / tasks); }); });
         else
-            fn(std::size_t{0}, std::size_t{0}, n);
+            with_kernels([&] { fn(std::size_t{0}, std::size_t{0}, n); });
     };
 
     // Bounding box of the centres (min and max are exact, so any split gives the same box).
@@ -84,11 +85,13 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
         }
     });
     last_cell_ = cell_, last_x0_ = lx, last_y0_ = ly;
-    for (std::size_t i = 0; i < n; ++i) ++start_[cell_of_[i] + 1];
-    for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
     order_.resize(n);
-    cursor_.assign(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order_[cursor_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    with_kernels([&] {
+        for (std::size_t i = 0; i < n; ++i) ++start_[cell_of_[i] + 1];
+        for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+        cursor_.assign(start_.begin(), start_.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) order_[cursor_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    });
 }
 
 std::vector<int> row_blocks(const UniformGrid& g, int first, int step, const ThreadPool& pool) {

@@ -1,6 +1,7 @@
 #include "relax.h"
 
 #include "constants.h"
+#include "kernels.h"
 
 #include <algorithm>
 #include <cmath>
@@ -218,7 +219,8 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
         const std::vector<int> blocks = row_blocks(g, 0, 1, pool);
         b.dx.resize(b.size());
         b.dy.resize(b.size());
-        pool.run(blocks.size() / 2, [&](std::size_t t) { jacobi_rows(g, b, blocks[2 * t], blocks[2 * t + 1]); });
+        pool.run(blocks.size() / 2,
+                 [&](std::size_t t) { with_kernels([&] { jacobi_rows(g, b, blocks[2 * t], blocks[2 * t + 1]); }); });
         const std::size_t n = b.size(),
                           tasks = std::min<std::size_t>(pool.threads(), std::max<std::size_t>(1, n / kChunkGrain));
         pool.run(tasks, [&](std::size_t t) {
@@ -234,8 +236,10 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
         const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
         if (!listed) {
             pool.run(blocks.size() / 2, [&](std::size_t t) {
-                for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2)
-                    gauss_seidel_row<false>(g, b, y, nullptr, nullptr);
+                with_kernels([&] {
+                    for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2)
+                        gauss_seidel_row<false>(g, b, y, nullptr, nullptr);
+                });
             });
             continue;
         }
@@ -248,7 +252,10 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
             std::vector<BodyPair> list = std::move(lists[t]);
             list.resize(list.capacity()); // a buffer again (see gauss_seidel_row)
             std::size_t count = 0;
-            for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2) gauss_seidel_row<true>(g, b, y, &list, &count);
+            with_kernels([&] {
+                for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2)
+                    gauss_seidel_row<true>(g, b, y, &list, &count);
+            });
             list.resize(count);
             lists[t] = std::move(list);
         });
@@ -286,25 +293,27 @@ void clamp_to_window(RelaxBodies& b, double width, double height, ThreadPool& po
     Body* const body = b.body.data();
     std::uint8_t* const touching = b.touching_wall.data();
     pool.run(tasks, [=](std::size_t t) {
-        // Bounds and pointers held in locals: the byte stores below may alias anything, and would
-        // otherwise make the compiler reload them (and divide again) on every circle.
-        const std::size_t end = (t + 1) * n / tasks;
-        for (std::size_t k = t * n / tasks; k < end; ++k) {
-            Body& c = body[k];
-            touching[k] = 0;
-            if (c.w <= 0.0) continue; // static circles never move
-            if (2.0 * c.r > width || 2.0 * c.r > height) [[unlikely]] {
-                c.x = 2.0 * c.r > width ? 0.5 * width : std::clamp(c.x, c.r, width - c.r);
-                c.y = 2.0 * c.r > height ? 0.5 * height : std::clamp(c.y, c.r, height - c.r);
-            } else {
-                const double hi_x = width - c.r, hi_y = height - c.r;
-                c.x = c.x > c.r ? c.x : c.r;
-                c.y = c.y > c.r ? c.y : c.r;
-                c.x = c.x < hi_x ? c.x : hi_x;
-                c.y = c.y < hi_y ? c.y : hi_y;
+        with_kernels([=] {
+            // Bounds and pointers held in locals: the byte stores below may alias anything, and would
+            // otherwise make the compiler reload them (and divide again) on every circle.
+            const std::size_t end = (t + 1) * n / tasks;
+            for (std::size_t k = t * n / tasks; k < end; ++k) {
+                Body& c = body[k];
+                touching[k] = 0;
+                if (c.w <= 0.0) continue; // static circles never move
+                if (2.0 * c.r > width || 2.0 * c.r > height) [[unlikely]] {
+                    c.x = 2.0 * c.r > width ? 0.5 * width : std::clamp(c.x, c.r, width - c.r);
+                    c.y = 2.0 * c.r > height ? 0.5 * height : std::clamp(c.y, c.r, height - c.r);
+                } else {
+                    const double hi_x = width - c.r, hi_y = height - c.r;
+                    c.x = c.x > c.r ? c.x : c.r;
+                    c.y = c.y > c.r ? c.y : c.r;
+                    c.x = c.x < hi_x ? c.x : hi_x;
+                    c.y = c.y < hi_y ? c.y : hi_y;
+                }
+                touching[k] = touches_wall(c, width, height, kContactTolerance);
             }
-            touching[k] = touches_wall(c, width, height, kContactTolerance);
-        }
+        });
     });
 }
 

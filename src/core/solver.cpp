@@ -9,6 +9,7 @@
 
 #include "constants.h"
 #include "hash.h"
+#include "kernels.h"
 
 namespace vbx {
 
@@ -18,11 +19,11 @@ inline bool is_runaway(double q) { return !(std::abs(q) < kRunawayCoordinate); }
 } // namespace
 
 // Split [0, n) into contiguous chunks for the pool; each index is handled by exactly one task,
-// so results do not depend on the count.
+// so results do not depend on the count. Each chunk runs on the active kernels (kernels.h).
 template <class Fn>
 void Solver::parallel_chunks(std::size_t n, Fn&& fn) {
     const std::size_t tasks = std::min<std::size_t>(pool_->threads(), std::max<std::size_t>(1, n / kChunkGrain));
-    pool_->run(tasks, [&](std::size_t t) { fn(t * n / tasks, (t + 1) * n / tasks); });
+    pool_->run(tasks, [&](std::size_t t) { with_kernels([&] { fn(t * n / tasks, (t + 1) * n / tasks); }); });
 }
 
 Solver::Solver(const WorldDef& def, unsigned threads)
