@@ -383,9 +383,9 @@ TEST(Contacts, ShippedScenesNeverGainEnergy) {
         if (entry.path().filename() == "hard_outside.toml") continue;
         expect_never_gains_energy(warm_started(s, false), entry.path().filename().string());
         expect_never_gains_energy(warm_started(s, true), entry.path().filename().string() + ", warm-started");
-        Scene swept = s;
-        swept.collisions->velocity_sweeps = 3;
-        expect_never_gains_energy(swept, entry.path().filename().string() + ", 3 velocity sweeps");
+        Scene one = s; // the default is 2 sweeps; one sweep keeps no rows for later sweeps
+        one.collisions->velocity_sweeps = 1;
+        expect_never_gains_energy(one, entry.path().filename().string() + ", 1 velocity sweep");
         ++checked;
     }
     EXPECT_GE(checked, 15);
@@ -495,7 +495,7 @@ TEST(Contacts, CheckWarnsAboutEqualSplitWithUnequalMasses) {
 }
 
 // `check` says what contacts do: the response, the scene's restitution and friction, and the
-// velocity sweeps a step when there are more than one.
+// velocity sweeps a step (two unless the scene says otherwise).
 TEST(Contacts, CheckDescribesRestitutionAndFriction) {
     auto line = [](const Scene& s) {
         for (const std::string& l : describe(s))
@@ -508,7 +508,9 @@ TEST(Contacts, CheckDescribesRestitutionAndFriction) {
     slides.collisions->response = ContactResponse::positions;
     EXPECT_NE(line(slides).find("response positions"), std::string::npos);
     Scene swept = shipped("drop.toml");
-    EXPECT_EQ(line(swept).find("velocity sweeps"), std::string::npos);
+    EXPECT_NE(line(swept).find("; 2 velocity sweeps a step"), std::string::npos);
+    swept.collisions->velocity_sweeps = 1;
+    EXPECT_NE(line(swept).find("; 1 velocity sweep a step"), std::string::npos);
     swept.collisions->velocity_sweeps = 3;
     EXPECT_NE(line(swept).find("; 3 velocity sweeps a step"), std::string::npos);
 }

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <functional>
+#include <ostream>
 #include <string>
 
 #include <verletbox/kernels.h>
@@ -41,21 +42,24 @@ void rough_warm(Scene& s) { rough(s), warm(s); }
 
 const Case kCases[] = {
     {"chain", "chain.toml", 0.0, nullptr, "63f358f45151cbcf"},
-    {"galton_3s", "galton.toml", 3.0, nullptr, "6c27960aeeb39821"},
+    {"galton_3s", "galton.toml", 3.0, nullptr, "4d1aca4135083c9c"},
     {"projectile", "projectile.toml", 0.0, nullptr, "3a67fa19bc07de13"},
     {"spring", "spring.toml", 0.0, nullptr, "583ff3b7f5661757"},
     {"damped_spring", "damped_spring.toml", 0.0, nullptr, "34dee78f70fd5d16"},
     {"wind", "wind.toml", 0.0, nullptr, "f679c26ef3d5c7e7"},
     {"pendulum_90", "pendulum_90.toml", 0.0, nullptr, "ddbf0d4c06a1059d"},
-    {"hard_same_point", "hard_same_point.toml", 2.0, nullptr, "05d8c9d26588a39e"},
-    {"hourglass", "hourglass.toml", 2.0, nullptr, "6a8086aba0df31c5"},
-    {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "0e1070d5c0fdc574"},
-    {"pile_5k_warm", "pile_5k.toml", 1.5, warm, "dcf78363e66d6dc5"},
-    {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "bbaf0be8b0404b50"},
+    {"hard_same_point", "hard_same_point.toml", 2.0, nullptr, "73f76a8a06df0224"},
+    {"hourglass", "hourglass.toml", 2.0, nullptr, "0a572c1744791649"},
+    {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "667602a72a396868"},
+    {"pile_5k_warm", "pile_5k.toml", 1.5, warm, "a803675f9dc287e9"},
+    {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "a1ec64a1a9c4b28d"},
     // Warm-started on a hard case (500 circles from one point) and among static circles.
-    {"hard_same_point_warm", "hard_same_point.toml", 1.0, warm, "43fe4b82b68c0e92"},
-    {"hourglass_warm", "hourglass.toml", 2.0, warm, "5d1e3377fc13fc85"},
+    {"hard_same_point_warm", "hard_same_point.toml", 1.0, warm, "7d7012064947a29c"},
+    {"hourglass_warm", "hourglass.toml", 2.0, warm, "e64b09ce3cdfe001"},
 };
+
+// Printed by its name (gtest would print the bytes of the struct).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class Determinism : public ::testing::TestWithParam<Case> {};
 

@@ -50,9 +50,10 @@ struct EnumNames<ContactResponse> {
 struct CollisionDef {
     int passes = 1; // relaxation passes per step
     /// Sweeps of the velocity pass over the contacts' normal velocities a step (the velocity
-    /// response): one hands a push on by about one contact; a pile comes to rest sooner with
-    /// three or four, at about a tenth of the step's time each (docs/physics.md "Contacts").
-    int velocity_sweeps = 1;
+    /// response): one hands a push on by about one contact. Two by default, the fewest that
+    /// bring pile_5k below 1e-6 J a circle by 30 s (median over 48 jitter seeds); each costs
+    /// about a tenth of a dense pile's step (docs/physics.md "Contacts").
+    int velocity_sweeps = 2;
     RelaxMode mode = RelaxMode::gauss_seidel;
     MassSplit split = MassSplit::mass;
     BroadPhase broad_phase = BroadPhase::grid;

@@ -88,14 +88,13 @@ std::vector<std::string> describe(const Scene& s) {
             out.push_back("contacts: response positions (the slides: a push becomes speed; restitution and friction "
                           "are not used)");
         else
-            out.push_back(
-                fmt::format("contacts: response velocity; restitution {} (walls {:g}, below {:g} m/s none), "
-                            "friction {} (walls {:g}); each contact, with a circle or a wall, takes the "
-                            "max e and the geometric mean of mu of its two sides{}{}",
-                            span(e_lo, e_hi), c->wall_restitution, c->restitution_threshold, span(mu_lo, mu_hi),
-                            c->wall_friction, c->warm_start ? "; warm-started impulses before the position passes" : "",
-                            c->velocity_sweeps > 1 ? fmt::format("; {} velocity sweeps a step", c->velocity_sweeps)
-                                                   : std::string()));
+            out.push_back(fmt::format(
+                "contacts: response velocity; restitution {} (walls {:g}, below {:g} m/s none), "
+                "friction {} (walls {:g}); each contact, with a circle or a wall, takes the "
+                "max e and the geometric mean of mu of its two sides{}{}",
+                span(e_lo, e_hi), c->wall_restitution, c->restitution_threshold, span(mu_lo, mu_hi), c->wall_friction,
+                c->warm_start ? "; warm-started impulses before the position passes" : "",
+                fmt::format("; {} velocity sweep{} a step", c->velocity_sweeps, c->velocity_sweeps == 1 ? "" : "s")));
     } else {
         out.push_back("collisions: none");
     }
