@@ -215,3 +215,28 @@ def test_warm_start_keeps_the_pyramid_at_rest(scene_path):
         moved[warm] = float(np.max(np.hypot(*(np.array(world.positions) - start).T)))
     assert moved[True] <= 1e-6
     assert moved[False] > 1e-4
+
+
+# The kernels: the hot loops on baseline x86-64 give the state the best instruction set gives,
+# bit for bit (verletbox/kernels.h); the choice is named, and a bad name is a ValueError.
+def test_kernels_change_speed_only(scene_path):
+    best = vb.best_kernels()
+    assert best in ("baseline", "x86-64-v3")
+    assert vb.kernels() == best
+    scene = vb.load_scene(scene_path("galton.toml"))
+    hashes = {}
+    try:
+        for name in ("baseline", best):
+            vb.use_kernels(name)
+            assert vb.kernels() == name
+            world = vb.World(scene, threads=2)
+            world.step(scene.substeps * 60)
+            hashes[name] = world.state_hash()
+    finally:
+        vb.use_kernels(best)
+    assert hashes["baseline"] == hashes[best]
+    with pytest.raises(ValueError):
+        vb.use_kernels("avx9")
+    if best == "baseline":
+        with pytest.raises(ValueError):
+            vb.use_kernels("x86-64-v3")

@@ -23,19 +23,22 @@ from ._core import (  # noqa: E402  (the classes above must exist before the ext
     Scene,
     World,
     WorldDef,
+    best_kernels,
     compare,
     diff,
     gl_backends,
+    kernels,
     load_scene,
     read_png,
     render,
     scene_from_toml,
+    use_kernels,
     write_png,
 )
 from .golden import assert_matches_golden  # noqa: E402
 
 __all__ = [
     "CollisionDef", "DiffResult", "RunError", "Scene", "SceneError", "World", "WorldDef",
-    "assert_matches_golden", "compare", "diff", "gl_backends", "load_scene", "read_png", "render",
-    "scene_from_toml", "write_png",
+    "assert_matches_golden", "best_kernels", "compare", "diff", "gl_backends", "kernels", "load_scene",
+    "read_png", "render", "scene_from_toml", "use_kernels", "write_png",
 ]

@@ -17,6 +17,7 @@
 
 #include <verletbox/errors.h>
 #include <verletbox/image_diff.h>
+#include <verletbox/kernels.h>
 #include <verletbox/png.h>
 #include <verletbox/render.h>
 #include <verletbox/scene_load.h>
@@ -401,6 +402,23 @@ PYBIND11_MODULE(_core, m) {
         },
         py::arg("scene"), py::arg("frames") = 0, py::arg("threads") = 1,
         "Run the scene in verletbox and Box2D 2.4.1: the numbers of `verletbox compare --json`");
+
+    m.def(
+        "kernels", [] { return std::string(name_of(active_kernels())); },
+        "The instruction set the hot loops run on now: 'baseline' or 'x86-64-v3'");
+    m.def(
+        "best_kernels", [] { return std::string(name_of(best_kernels())); },
+        "The best instruction set this CPU and build run the hot loops on");
+    m.def(
+        "use_kernels",
+        [](const std::string& name) {
+            const std::optional<Kernels> k = from_name<Kernels>(name);
+            if (!k) throw py::value_error("kernels must be 'baseline' or 'x86-64-v3' (got '" + name + "')");
+            use_kernels(*k); // std::invalid_argument (ValueError) when the CPU cannot run them
+        },
+        py::arg("name"),
+        "Run the hot loops on `name` from now on, in every world (the same results bit for bit; for "
+        "measuring one against the other)");
 
     m.attr("gl_backends") = [] {
         py::list l;
