@@ -276,6 +276,36 @@ TEST(Relax, ThreadCountDoesNotChangeResults) {
     }
 }
 
+// A Gauss–Seidel pass with the walls clamps as it goes (each odd row's task clamps its rows
+// once no pair moves them again). The independent check: clamp_to_window on the pass's result
+// changes no circle and sets the same wall flags. Circles start up to 5 % of the box outside it, a seventeenth
+// of them static; a pile of many rows and a single row (no odd row at all), 1 and 3 threads.
+TEST(Relax, GaussSeidelClampsEveryCircleAsItGoes) {
+    RelaxBodies row;
+    for (std::uint32_t i = 0; i < 40; ++i)
+        row.body.push_back({0.45 * i - 0.3, 0.4, 0.25, 1.0}), row.id.push_back(i); // overlapping, past x = 0
+    for (const RelaxBodies& shape : {random_bodies(5000, 17, 40.0, 0.25, 0.5), row}) {
+        UniformGrid grid;
+        RelaxBodies sorted = in_grid_order(shape, grid, 1.0);
+        sorted.walls = true, sorted.width = 40.0, sorted.height = shape.size() > 40 ? 40.0 : 2.0;
+        for (unsigned threads : {1u, 3u}) {
+            ThreadPool pool(threads);
+            RelaxBodies b = sorted;
+            relax_pass(RelaxMode::gauss_seidel, grid, b, pool);
+            RelaxBodies clamped = b;
+            clamp_to_window(clamped, b.width, b.height, pool);
+            std::size_t moved = 0;
+            for (std::size_t k = 0; k < b.size(); ++k) {
+                EXPECT_EQ(clamped.body[k].x, b.body[k].x) << k;
+                EXPECT_EQ(clamped.body[k].y, b.body[k].y) << k;
+                EXPECT_EQ(clamped.touching_wall[k], b.touching_wall[k]) << k;
+                moved += b.body[k].x != sorted.body[k].x || b.body[k].y != sorted.body[k].y;
+            }
+            EXPECT_GT(moved, b.size() / 4); // a real test: the pass and the clamp moved circles
+        }
+    }
+}
+
 // The velocity pass over the pairs the last Gauss–Seidel pass listed (kContactListMargin) gives
 // the grid walk's result bit for bit, when no pair closes by more than the margin after the
 // pass visits it: here a jittered hexagonal pile, its circles overlapping by up to 2 % of the

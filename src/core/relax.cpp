@@ -110,6 +110,38 @@ inline bool masked_factor(const Body& p, const Body& q, double& dx, double& dy, 
     return true;
 }
 
+// Bodies [begin, end) kept inside [0, width] × [0, height] (clamp_to_window), each flagged in
+// `touching` when left touching a wall. Bounds and pointers come in as values: the byte stores
+// may alias anything, and would otherwise make the compiler reload them (and divide again) on
+// every circle.
+inline void clamp_range(Body* body, std::uint8_t* touching, std::size_t begin, std::size_t end, double width,
+                        double height) {
+    for (std::size_t k = begin; k < end; ++k) {
+        Body& c = body[k];
+        touching[k] = 0;
+        if (c.w <= 0.0) continue; // static circles never move
+        if (2.0 * c.r > width || 2.0 * c.r > height) [[unlikely]] {
+            c.x = 2.0 * c.r > width ? 0.5 * width : std::clamp(c.x, c.r, width - c.r);
+            c.y = 2.0 * c.r > height ? 0.5 * height : std::clamp(c.y, c.r, height - c.r);
+        } else {
+            const double hi_x = width - c.r, hi_y = height - c.r;
+            c.x = c.x > c.r ? c.x : c.r;
+            c.y = c.y > c.r ? c.y : c.r;
+            c.x = c.x < hi_x ? c.x : hi_x;
+            c.y = c.y < hi_y ? c.y : hi_y;
+        }
+        touching[k] = touches_wall(c, width, height, kContactTolerance);
+    }
+}
+
+// The bodies of grid rows [row0, row1) kept inside the window (clamp_range).
+inline void clamp_rows(const UniformGrid& g, RelaxBodies& b, int row0, int row1) {
+    const auto start = g.cell_start();
+    const std::size_t nx = static_cast<std::size_t>(g.nx());
+    clamp_range(b.body.data(), b.touching_wall.data(), start[static_cast<std::size_t>(row0) * nx],
+                start[static_cast<std::size_t>(std::min(row1, g.ny())) * nx], b.width, b.height);
+}
+
 // Jacobi, gathered: each circle sums its own corrections from every neighbour in a fixed
 // order (cells row by row, circles in id order), so no two tasks write the same place.
 void jacobi_rows(const UniformGrid& g, RelaxBodies& b, int row0, int row1) {
@@ -229,16 +261,31 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
                 b.body[k].y += b.dy[k];
             }
         });
+        if (b.walls) clamp_to_window(b, b.width, b.height, pool);
         return;
     }
-    // Even rows, then odd rows: rows of one parity touch disjoint row pairs (y, y+1).
+    // Even rows, then odd rows: rows of one parity touch disjoint row pairs (y, y+1). With the
+    // walls, the odd rows' tasks clamp as they go: once odd row y is done, no pair of the pass
+    // moves rows y and y + 1 again (row 0 no odd row moves), so clamping them there gives
+    // clamp_to_window's result after the pass, while the task has them in its cache (on 2
+    // threads the separate clamp read rows the other core had just written: 9.5 % of pile_20k's
+    // time against 4.5 % on 1 thread).
+    if (b.walls) b.touching_wall.resize(b.size());
+    auto rows = [&](int parity, int y0, int y1, auto&& row) {
+        const bool clamp = b.walls && parity == 1;
+        if (clamp && y0 == 1) clamp_rows(g, b, 0, 1);
+        for (int y = y0; y < y1; y += 2) {
+            row(y);
+            if (clamp) clamp_rows(g, b, y, y + 2);
+        }
+    };
     for (int parity = 0; parity < 2; ++parity) {
         const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
         if (!listed) {
             pool.run(blocks.size() / 2, [&](std::size_t t) {
                 with_kernels([&] {
-                    for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2)
-                        gauss_seidel_row<false>(g, b, y, nullptr, nullptr);
+                    rows(parity, blocks[2 * t], blocks[2 * t + 1],
+                         [&](int y) { gauss_seidel_row<false>(g, b, y, nullptr, nullptr); });
                 });
             });
             continue;
@@ -253,13 +300,14 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
             list.resize(list.capacity()); // a buffer again (see gauss_seidel_row)
             std::size_t count = 0;
             with_kernels([&] {
-                for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2)
-                    gauss_seidel_row<true>(g, b, y, &list, &count);
+                rows(parity, blocks[2 * t], blocks[2 * t + 1],
+                     [&](int y) { gauss_seidel_row<true>(g, b, y, &list, &count); });
             });
             list.resize(count);
             lists[t] = std::move(list);
         });
     }
+    if (b.walls && g.ny() == 1) clamp_rows(g, b, 0, 1); // one row: no odd row clamped it
 }
 
 void relax_pass_all_pairs(RelaxMode mode, RelaxBodies& b) {
@@ -293,27 +341,7 @@ void clamp_to_window(RelaxBodies& b, double width, double height, ThreadPool& po
     Body* const body = b.body.data();
     std::uint8_t* const touching = b.touching_wall.data();
     pool.run(tasks, [=](std::size_t t) {
-        with_kernels([=] {
-            // Bounds and pointers held in locals: the byte stores below may alias anything, and would
-            // otherwise make the compiler reload them (and divide again) on every circle.
-            const std::size_t end = (t + 1) * n / tasks;
-            for (std::size_t k = t * n / tasks; k < end; ++k) {
-                Body& c = body[k];
-                touching[k] = 0;
-                if (c.w <= 0.0) continue; // static circles never move
-                if (2.0 * c.r > width || 2.0 * c.r > height) [[unlikely]] {
-                    c.x = 2.0 * c.r > width ? 0.5 * width : std::clamp(c.x, c.r, width - c.r);
-                    c.y = 2.0 * c.r > height ? 0.5 * height : std::clamp(c.y, c.r, height - c.r);
-                } else {
-                    const double hi_x = width - c.r, hi_y = height - c.r;
-                    c.x = c.x > c.r ? c.x : c.r;
-                    c.y = c.y > c.r ? c.y : c.r;
-                    c.x = c.x < hi_x ? c.x : hi_x;
-                    c.y = c.y < hi_y ? c.y : hi_y;
-                }
-                touching[k] = touches_wall(c, width, height, kContactTolerance);
-            }
-        });
+        with_kernels([=] { clamp_range(body, touching, t * n / tasks, (t + 1) * n / tasks, width, height); });
     });
 }
 

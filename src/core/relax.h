@@ -91,6 +91,8 @@ void coincident_direction(std::uint32_t lo, std::uint32_t hi, double& ux, double
 /// on a light one on the floor sinks into it: the light one takes 1000/1001 of each push and
 /// the clamp moves it back). Jacobi, the slides' method, clamps only after the pass.
 /// With `listed` (Gauss–Seidel only), the pass also lists the pairs it finds near contact.
+/// With `walls` set, the pass ends with every moving circle clamped into the window, as
+/// clamp_to_window(b, b.width, b.height) after it would leave them (and flagged the same way).
 void relax_pass(RelaxMode mode, const UniformGrid& grid, RelaxBodies& b, ThreadPool& pool,
                 ContactLists* listed = nullptr);
 

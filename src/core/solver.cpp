@@ -182,7 +182,7 @@ void Solver::relax_and_clamp(int passes) {
             else
                 relax_pass_all_pairs(c.mode, bodies_);
         }
-        if (c.window) clamp_to_window(bodies_, width_, height_, *pool_);
+        if (c.window && !(c.circles && grid)) clamp_to_window(bodies_, width_, height_, *pool_); // relax_pass clamps
     }
 }
 
