@@ -200,6 +200,27 @@ TEST(Grid, KeptCellsStillFindEveryOverlappingPair) {
     xy[0] = 1.02 * cell;
     grid.build(xy, 1.0);
     EXPECT_EQ(cell_x(0), 1);
+    // A build where no circle changes cell keeps the last order and cell starts; one where the
+    // grid grows by a column although every circle keeps its cell bins afresh into the wider
+    // grid (circle 1 moves left within cell 0, which widens the box; circle 2, past the last
+    // column's edge, is held in its cell by the margin).
+    const std::vector<std::uint32_t> order(grid.order().begin(), grid.order().end());
+    const std::vector<std::uint32_t> starts(grid.cell_start().begin(), grid.cell_start().end());
+    xy[0] = 1.03 * cell;
+    grid.build(xy, 1.0);
+    EXPECT_TRUE(std::ranges::equal(grid.order(), order));
+    EXPECT_TRUE(std::ranges::equal(grid.cell_start(), starts));
+    xy[4] = 4.005 * cell;
+    grid.build(xy, 1.0);
+    const int nx = grid.nx();
+    EXPECT_EQ(cell_x(2), nx - 1);
+    xy[2] = 0.001 * cell;
+    grid.build(xy, 1.0);
+    EXPECT_EQ(grid.nx(), nx + 1);
+    ASSERT_EQ(grid.cell_start().size(), static_cast<std::size_t>(grid.nx() * grid.ny()) + 1);
+    EXPECT_EQ(grid.cell_start().back(), 3u);
+    EXPECT_EQ(cell_x(1), 0);
+    EXPECT_EQ(cell_x(2), nx - 1); // kept in its cell, now not the last column
 }
 
 // Every particle lands in exactly one cell, in ascending id within its cell.

@@ -57,12 +57,14 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
 
     // Counting sort by cell, stable in particle id: bin (parallel), count, prefix-sum, place.
     cell_of_.resize(n);
-    start_.assign(cells + 1, 0);
     const double max_x = static_cast<double>(nx_ - 1), max_y = static_cast<double>(ny_ - 1);
     const double margin = margin_;
     const bool keep = margin > 0.0 && cell_ == last_cell_ && lx == last_x0_ && ly == last_y0_ && last_cx_.size() == n;
+    const bool same_grid = keep && nx_ == last_nx_ && ny_ == last_ny_ && order_.size() == n;
     if (margin > 0.0) last_cx_.resize(n), last_cy_.resize(n);
-    run([&](std::size_t, std::size_t begin, std::size_t end) {
+    std::vector<std::uint8_t> moved(tasks, 0); // per task: a circle changed cell
+    run([&](std::size_t t, std::size_t begin, std::size_t end) {
+        bool any = false;
         for (std::size_t i = begin; i < end; ++i) {
             // Clamped as comparisons (minsd/maxsd): rounding at the box's edge, or a NaN, must
             // not index outside the grid.
@@ -78,13 +80,19 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
                     if (lcx < nx_ && lcy < ny_ && fx >= lcx - margin && fx < lcx + 1 + margin && fy >= lcy - margin &&
                         fy < lcy + 1 + margin)
                         cx = lcx, cy = lcy;
+                    any |= (cx != lcx) | (cy != lcy);
                 }
                 last_cx_[i] = cx, last_cy_[i] = cy;
             }
             cell_of_[i] = static_cast<std::uint32_t>(cy * nx_ + cx);
         }
+        moved[t] = any;
     });
-    last_cell_ = cell_, last_x0_ = lx, last_y0_ = ly;
+    last_cell_ = cell_, last_x0_ = lx, last_y0_ = ly, last_nx_ = nx_, last_ny_ = ny_;
+    // No circle changed cell in the same grid: the last build's order and cell starts stand (a
+    // pile at rest re-sorts nothing).
+    if (same_grid && std::find(moved.begin(), moved.end(), 1) == moved.end()) return;
+    start_.assign(cells + 1, 0);
     order_.resize(n);
     with_kernels([&] {
         for (std::size_t i = 0; i < n; ++i) ++start_[cell_of_[i] + 1];

@@ -21,7 +21,7 @@ public:
     /// min_cell/(1 − 2·margin) wide, so that touching circles still sit in the same or adjacent
     /// cells, and the grid's origin is a multiple of the cell, so that it stays put while the
     /// box of the centres moves. A build with another cell size, origin or count of circles
-    /// bins afresh.
+    /// bins afresh; one in which no circle changes cell keeps the last order as it is.
     void keep_cells(double margin) { margin_ = margin; }
 
     int nx() const { return nx_; }
@@ -40,6 +40,7 @@ private:
     double margin_ = 0.0;
     std::vector<std::int32_t> last_cx_, last_cy_; // per id, the cell of the last build
     double last_cell_ = 0.0, last_x0_ = 0.0, last_y0_ = 0.0;
+    int last_nx_ = 0, last_ny_ = 0;
 };
 
 /// Rows first, first + step, … split into blocks holding about equal numbers of circles (piles
