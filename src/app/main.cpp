@@ -290,7 +290,7 @@ int bench(const BenchArgs& args) {
         try {
             vbx::use_kernels(*args.kernels);
         } catch (const std::invalid_argument& e) {
-            fmt::print(stderr, "bench: --kernels {}\n", e.what());
+            fmt::print(stderr, "bench: {}\n", e.what());
             return kExitScene; // bad flags
         }
     }
