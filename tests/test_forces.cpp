@@ -259,5 +259,29 @@ TEST(Forces, VelocityNeededOnlyWhenDeclared) {
     EXPECT_TRUE(g.needs_velocity());
 }
 
+// Constant forces are worked out once (the solver copies them each step): only gravity and
+// uniform winds qualify; every force that reads t, x or v must say so.
+TEST(Forces, ConstantOnlyWhenNoForceChangesWithTimePositionOrVelocity) {
+    ForceSet f;
+    EXPECT_TRUE(f.constant());
+    f.gravity = Vec2{0.0, -9.8};
+    Wind uniform;
+    uniform.field = WindField::uniform;
+    f.winds.push_back(uniform);
+    EXPECT_TRUE(f.constant());
+    for (WindField field : {WindField::gust, WindField::shear}) {
+        ForceSet g = f;
+        g.winds.push_back(uniform);
+        g.winds.back().field = field;
+        EXPECT_FALSE(g.constant()) << name_of(field);
+    }
+    ForceSet drag = f, viscous = f, anchored = f, sprung = f;
+    drag.drag = Drag{0.1, 2.0};
+    viscous.viscosity = 0.1;
+    anchored.anchors.push_back({0, {}, 1.0, 0.0, 0.0});
+    sprung.springs.push_back({0, 1, 1.0, 0.0, 0.0});
+    for (const ForceSet* g : {&drag, &viscous, &anchored, &sprung}) EXPECT_FALSE(g->constant());
+}
+
 } // namespace
 } // namespace vbx

@@ -68,6 +68,9 @@ struct ForceSet {
     bool empty() const;
     /// Does any declared force read the velocity? (decides which integrators may run it)
     bool needs_velocity() const;
+    /// Is every declared force the same at any time, position and velocity? (then each
+    /// particle's acceleration is too, and the solver works it out once)
+    bool constant() const;
 };
 
 inline std::string_view wind_field_name(WindField f) { return name_of(f); }
@@ -80,6 +83,7 @@ struct ForceKind {
     std::string_view name;
     std::size_t (*count)(const ForceSet& f);    // how many of this kind are declared
     bool (*reads_velocity)(const ForceSet& f);  // does a declared one read the velocity?
+    bool (*varies)(const ForceSet& f);          // does a declared one change with t, x or v?
     std::string (*describe)(const ForceSet& f); // for `check`, when declared
 };
 std::span<const ForceKind> force_kinds();

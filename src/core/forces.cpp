@@ -28,10 +28,13 @@ bool never(const ForceSet&) { return false; }
 // clang-format off
 const ForceKind kForceKinds[] = {
     {"gravity",
-     [](const ForceSet& f) { return one_if(f.gravity.has_value()); }, never,
+     [](const ForceSet& f) { return one_if(f.gravity.has_value()); }, never, never,
      [](const ForceSet& f) { return fmt::format("gravity ({:g}, {:g}) m/s^2", f.gravity->x, f.gravity->y); }},
     {"wind",
      [](const ForceSet& f) { return f.winds.size(); }, never,
+     [](const ForceSet& f) {
+         return std::any_of(f.winds.begin(), f.winds.end(), [](const Wind& w) { return w.field != WindField::uniform; });
+     },
      [](const ForceSet& f) {
          std::vector<std::string> w;
          for (const Wind& x : f.winds) w.push_back(fmt::format("wind ({})", wind_field_name(x.field)));
@@ -39,16 +42,19 @@ const ForceKind kForceKinds[] = {
      }},
     {"drag",
      [](const ForceSet& f) { return one_if(f.drag.has_value()); }, [](const ForceSet& f) { return f.drag.has_value(); },
+     [](const ForceSet& f) { return f.drag.has_value(); },
      [](const ForceSet& f) { return fmt::format("drag (k = {:g}, n = {:g})", f.drag->k, f.drag->n); }},
     {"viscosity",
      [](const ForceSet& f) { return one_if(f.viscosity.has_value()); },
-     [](const ForceSet& f) { return f.viscosity.has_value(); },
+     [](const ForceSet& f) { return f.viscosity.has_value(); }, [](const ForceSet& f) { return f.viscosity.has_value(); },
      [](const ForceSet& f) { return fmt::format("viscosity (c = {:g})", *f.viscosity); }},
     {"anchor spring",
      [](const ForceSet& f) { return f.anchors.size(); }, [](const ForceSet& f) { return any_damped(f.anchors); },
+     [](const ForceSet& f) { return !f.anchors.empty(); },
      [](const ForceSet& f) { return fmt::format("{} anchor spring(s)", f.anchors.size()); }},
     {"spring",
      [](const ForceSet& f) { return f.springs.size(); }, [](const ForceSet& f) { return any_damped(f.springs); },
+     [](const ForceSet& f) { return !f.springs.empty(); },
      [](const ForceSet& f) { return fmt::format("{} particle spring(s)", f.springs.size()); }},
 };
 // clang-format on
@@ -59,6 +65,11 @@ std::span<const ForceKind> force_kinds() { return kForceKinds; }
 bool ForceSet::empty() const {
     return std::none_of(std::begin(kForceKinds), std::end(kForceKinds),
                         [this](const ForceKind& k) { return k.count(*this) > 0; });
+}
+
+bool ForceSet::constant() const {
+    return std::none_of(std::begin(kForceKinds), std::end(kForceKinds),
+                        [this](const ForceKind& k) { return k.count(*this) > 0 && k.varies(*this); });
 }
 
 bool ForceSet::needs_velocity() const {

@@ -31,6 +31,7 @@ Solver::Solver(const WorldDef& def, unsigned threads)
       collisions_(def.collisions), width_(def.width), height_(def.height),
       pool_(std::make_unique<ThreadPool>(std::max(1u, threads))) {
     settings_.velocity_forces = settings_.velocity_forces || forces_.needs_velocity();
+    constant_forces_ = forces_.constant();
     const std::size_t n = def.particles.size();
     mass_.reserve(n);
     inv_mass_.reserve(n);
@@ -115,6 +116,24 @@ std::vector<double>* Solver::kept_velocity() {
 }
 
 void Solver::acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) {
+    // Forces that change with neither t, x nor v (gravity, uniform winds) give every step the
+    // same accelerations: worked out once, then copied (a pile spent 5 % of its time on them).
+    if (constant_forces_) {
+        if (constant_a_.size() != a.size()) {
+            constant_a_.resize(a.size());
+            accelerations(t, x, v, constant_a_);
+        }
+        const double* from = constant_a_.data();
+        double* to = a.data();
+        parallel_chunks(size(), [=](std::size_t begin, std::size_t end) {
+            std::copy(from + 2 * begin, from + 2 * end, to + 2 * begin);
+        });
+        return;
+    }
+    accelerations(t, x, v, a);
+}
+
+void Solver::accelerations(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) {
     const ForceInputs in{x, v, mass_, fixed_};
     const bool springs = !forces_.springs.empty();
     // Per-particle forces in parallel ranges; springs (two particles each) after, in order.

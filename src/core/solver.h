@@ -57,6 +57,8 @@ public:
     void acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a);
 
 private:
+    /// acceleration() worked out from the forces (acceleration() copies it when they are constant).
+    void accelerations(double t, std::span<const double> x, std::span<const double> v, std::span<double> a);
     void integrate();
     void resolve_collisions();
     void separate_initial_overlaps();
@@ -78,6 +80,8 @@ private:
     IntegratorSettings settings_;
     double h_;
     ForceSet forces_;
+    bool constant_forces_ = false;   // ForceSet::constant(): acceleration() copies constant_a_
+    std::vector<double> constant_a_; // the accelerations, once worked out
     IntegratorState state_;
     bool velocity_synced_ = true;
     std::vector<double> mass_, inv_mass_, radius_;
