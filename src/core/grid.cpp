@@ -63,30 +63,48 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     const bool same_grid = keep && nx_ == last_nx_ && ny_ == last_ny_ && order_.size() == n;
     if (margin > 0.0) last_cx_.resize(n), last_cy_.resize(n);
     std::vector<std::uint8_t> moved(tasks, 0); // per task: a circle changed cell
-    run([&](std::size_t t, std::size_t begin, std::size_t end) {
-        bool any = false;
-        for (std::size_t i = begin; i < end; ++i) {
-            // Clamped as comparisons (minsd/maxsd): rounding at the box's edge, or a NaN, must
-            // not index outside the grid.
-            double fx = (xy[2 * i] - lx) * inv, fy = (xy[2 * i + 1] - ly) * inv;
-            fx = fx > 0.0 ? fx : 0.0;
-            fy = fy > 0.0 ? fy : 0.0;
-            fx = fx < max_x ? fx : max_x;
-            fy = fy < max_y ? fy : max_y;
-            int cx = static_cast<int>(fx), cy = static_cast<int>(fy);
-            if (margin > 0.0) {
-                if (keep) { // the last cell while within the margin of it (and in the grid)
-                    const int lcx = last_cx_[i], lcy = last_cy_[i];
-                    if (lcx < nx_ && lcy < ny_ && fx >= lcx - margin && fx < lcx + 1 + margin && fy >= lcy - margin &&
-                        fy < lcy + 1 + margin)
-                        cx = lcx, cy = lcy;
-                    any |= (cx != lcx) | (cy != lcy);
-                }
-                last_cx_[i] = cx, last_cy_[i] = cy;
+    // Members and arrays come in as locals, the arrays as `restrict`: then the loop has no
+    // store that may alias a load, and it is compiled to vectors.
+    const int nx = nx_, ny = ny_;
+    std::int32_t* __restrict const last_x = last_cx_.data();
+    std::int32_t* __restrict const last_y = last_cy_.data();
+    std::uint32_t* __restrict const cell_of = cell_of_.data();
+    const double* __restrict const at = xy.data();
+    // Centre i in cell units, clamped as comparisons (minsd/maxsd): rounding at the box's edge,
+    // or a NaN, must not index outside the grid.
+    const auto place = [=](std::size_t i, double& fx, double& fy) {
+        fx = (at[2 * i] - lx) * inv, fy = (at[2 * i + 1] - ly) * inv;
+        fx = fx > 0.0 ? fx : 0.0;
+        fy = fy > 0.0 ? fy : 0.0;
+        fx = fx < max_x ? fx : max_x;
+        fy = fy < max_y ? fy : max_y;
+    };
+    run([&, nx, ny, last_x, last_y, cell_of](std::size_t t, std::size_t begin, std::size_t end) {
+        if (margin > 0.0 && keep) { // the last cell while within the margin of it (and in the grid)
+            int changed = 0;
+            for (std::size_t i = begin; i < end; ++i) {
+                double fx, fy;
+                place(i, fx, fy);
+                const int cx = static_cast<int>(fx), cy = static_cast<int>(fy);
+                const int lcx = last_x[i], lcy = last_y[i];
+                const double ex = lcx, ey = lcy;
+                const int stay = (lcx < nx) & (lcy < ny) & (fx >= ex - margin) & (fx < ex + 1.0 + margin) &
+                                 (fy >= ey - margin) & (fy < ey + 1.0 + margin);
+                const int kx = stay ? lcx : cx, ky = stay ? lcy : cy;
+                changed |= (kx != lcx) | (ky != lcy);
+                last_x[i] = kx, last_y[i] = ky;
+                cell_of[i] = static_cast<std::uint32_t>(ky * nx + kx);
             }
-            cell_of_[i] = static_cast<std::uint32_t>(cy * nx_ + cx);
+            moved[t] = changed != 0;
+            return;
         }
-        moved[t] = any;
+        for (std::size_t i = begin; i < end; ++i) {
+            double fx, fy;
+            place(i, fx, fy);
+            const int cx = static_cast<int>(fx), cy = static_cast<int>(fy);
+            if (margin > 0.0) last_x[i] = cx, last_y[i] = cy;
+            cell_of[i] = static_cast<std::uint32_t>(cy * nx + cx);
+        }
     });
     last_cell_ = cell_, last_x0_ = lx, last_y0_ = ly, last_nx_ = nx_, last_ny_ = ny_;
     // No circle changed cell in the same grid: the last build's order and cell starts stand (a
