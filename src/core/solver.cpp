@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -178,7 +179,7 @@ void Solver::resolve_collisions() {
     const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
     if (c.warm_start && contacts_listed_) solve_impulses(); // the last step's contacts, in its grid order
     if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
-    gather(grid ? grid_.order().data() : nullptr);
+    gather(grid ? grid_.order().data() : nullptr, c.response == ContactResponse::velocity);
     relax_and_clamp(c.passes);
     if (c.response == ContactResponse::positions) {
         scatter();
@@ -241,23 +242,37 @@ void Solver::solve_impulses() {
 // (x − x_prev)/h for the Verlet family; v + Δx/h for methods that keep v), per body in grid
 // order; then the contacts' velocity pass.
 void Solver::solve_contact_velocities() {
-    const std::vector<double>* kept = kept_velocity();
-    motion_.resize(size());
     if (contact_.material) {
         start_.resize(2 * size());
         contact_.start = start_.data();
         at_wall_.assign(size(), 0);
         contact_.at_wall = at_wall_.data();
     }
-    parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t k = begin; k < end; ++k) {
-            const std::size_t i = bodies_.id[k];
-            const Body& b = bodies_.body[k];
-            const double x = state_.x[2 * i], y = state_.x[2 * i + 1]; // before the position passes
-            const auto [ax, ay] = step_velocity(i, kept);
-            motion_[k] = {ax + (b.x - x) / h_, ay + (b.y - y) / h_, ax, ay};
-            if (contact_.material) start_[2 * k] = x, start_[2 * k + 1] = y;
-        }
+    // gather() left motion_[k] = {x, y, q} in grid order: the centre before the position passes
+    // and, for the Verlet family, x_prev (else the kept velocity). The set-up is then arithmetic
+    // on arrays alone, compiled to vectors: as scalar code beside the state's scattered loads,
+    // its four divisions by h a circle took 8.6 % of pile_20k's time.
+    const double h = h_;
+    const bool verlet = kept_velocity() == nullptr;
+    const bool material = contact_.material != nullptr;
+    parallel_chunks(size(), [&, h, verlet, material](std::size_t begin, std::size_t end) {
+        Motion* __restrict const motion = motion_.data();
+        const Body* __restrict const body = bodies_.body.data();
+        double* __restrict const start = start_.data();
+        auto setup = [&](auto is_verlet) {
+            for (std::size_t k = begin; k < end; ++k) {
+                const double x = motion[k].vx, y = motion[k].vy;
+                const double ax = is_verlet ? (x - motion[k].ax) / h : motion[k].ax;
+                const double ay = is_verlet ? (y - motion[k].ay) / h : motion[k].ay;
+                motion[k] = {ax + (body[k].x - x) / h, ay + (body[k].y - y) / h, ax, ay};
+            }
+        };
+        if (material)
+            for (std::size_t k = begin; k < end; ++k) start[2 * k] = motion[k].vx, start[2 * k + 1] = motion[k].vy;
+        if (verlet)
+            setup(std::true_type{});
+        else
+            setup(std::false_type{});
     });
     if (collisions_->circles && collisions_->broad_phase == BroadPhase::grid)
         velocity_pass(grid_, contacts_listed_ ? &contacts_ : nullptr, bodies_, motion_, contact_, velocity_scratch_,
@@ -292,13 +307,21 @@ void Solver::scatter_with_velocities() {
     finite_checked_ = !runaway.load(std::memory_order_relaxed);
 }
 
-void Solver::gather(const std::uint32_t* order) {
+void Solver::gather(const std::uint32_t* order, bool with_motion) {
+    // With motion: the velocity pass's inputs too, {x, y, x_prev or the kept velocity}.
+    const std::vector<double>* q = with_motion ? kept_velocity() : nullptr;
+    if (with_motion) {
+        motion_.resize(size());
+        if (!q) q = &state_.x_prev;
+    }
     parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
             const std::uint32_t i = order ? order[k] : static_cast<std::uint32_t>(k);
+            const double x = state_.x[2 * i], y = state_.x[2 * i + 1];
             bodies_.id[k] = i;
-            bodies_.body[k] = {state_.x[2 * i], state_.x[2 * i + 1], radius_[i], share_weight_[i]};
+            bodies_.body[k] = {x, y, radius_[i], share_weight_[i]};
             if (contact_.material) material_k_[k] = material_[i];
+            if (q) motion_[k] = {x, y, (*q)[2 * i], (*q)[2 * i + 1]};
         }
     });
 }

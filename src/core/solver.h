@@ -62,7 +62,9 @@ private:
     void integrate();
     void resolve_collisions();
     void separate_initial_overlaps();
-    void gather(const std::uint32_t* order); // state → bodies_ in `order` (null: id order)
+    /// state → bodies_ in `order` (null: id order); with_motion: also the velocity pass's inputs
+    /// into motion_ (see solve_contact_velocities).
+    void gather(const std::uint32_t* order, bool with_motion = false);
     void relax_and_clamp(int passes);
     void scatter();                  // bodies_ → state, carrying the velocity change
     void solve_impulses();           // the impulse pass, before the position passes
