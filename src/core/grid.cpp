@@ -112,11 +112,14 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     if (same_grid && std::find(moved.begin(), moved.end(), 1) == moved.end()) return;
     start_.assign(cells + 1, 0);
     order_.resize(n);
+    // start_[c] counts cell c, then holds the end of cell c; the circles are placed from the
+    // last id down, each just before the cell's end so far, which leaves start_[c] at the
+    // cell's beginning and each cell in id order (no cursor array to copy).
     with_kernels([&] {
-        for (std::size_t i = 0; i < n; ++i) ++start_[cell_of_[i] + 1];
-        for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
-        cursor_.assign(start_.begin(), start_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) order_[cursor_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+        for (std::size_t i = 0; i < n; ++i) ++start_[cell_of_[i]];
+        for (std::size_t c = 1; c < cells; ++c) start_[c] += start_[c - 1];
+        start_[cells] = static_cast<std::uint32_t>(n);
+        for (std::size_t i = n; i-- > 0;) order_[--start_[cell_of_[i]]] = static_cast<std::uint32_t>(i);
     });
 }
 

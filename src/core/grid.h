@@ -36,7 +36,7 @@ public:
 private:
     int nx_ = 0, ny_ = 0;
     double cell_ = 0.0, x0_ = 0.0, y0_ = 0.0;
-    std::vector<std::uint32_t> order_, start_, cell_of_, cursor_;
+    std::vector<std::uint32_t> order_, start_, cell_of_;
     double margin_ = 0.0;
     std::vector<std::int32_t> last_cx_, last_cy_; // per id, the cell of the last build
     double last_cell_ = 0.0, last_x0_ = 0.0, last_y0_ = 0.0;
