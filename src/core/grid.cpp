@@ -110,6 +110,7 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     // No circle changed cell in the same grid: the last build's order and cell starts stand (a
     // pile at rest re-sorts nothing).
     if (same_grid && std::find(moved.begin(), moved.end(), 1) == moved.end()) return;
+    ++sorts_;
     start_.assign(cells + 1, 0);
     order_.resize(n);
     // start_[c] counts cell c, then holds the end of cell c; the circles are placed from the

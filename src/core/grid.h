@@ -32,6 +32,9 @@ public:
     /// Particle ids of cell c are order()[cell_start()[c] … cell_start()[c + 1]), ascending.
     std::span<const std::uint32_t> order() const { return order_; }
     std::span<const std::uint32_t> cell_start() const { return start_; }
+    /// How many builds have sorted the circles afresh: while it stays the same, so do order()
+    /// and cell_start().
+    std::uint64_t sorts() const { return sorts_; }
 
 private:
     int nx_ = 0, ny_ = 0;
@@ -41,6 +44,7 @@ private:
     std::vector<std::int32_t> last_cx_, last_cy_; // per id, the cell of the last build
     double last_cell_ = 0.0, last_x0_ = 0.0, last_y0_ = 0.0;
     int last_nx_ = 0, last_ny_ = 0;
+    std::uint64_t sorts_ = 0;
 };
 
 /// Rows first, first + step, … split into blocks holding about equal numbers of circles (piles

@@ -179,7 +179,10 @@ void Solver::resolve_collisions() {
     const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
     if (c.warm_start && contacts_listed_) solve_impulses(); // the last step's contacts, in its grid order
     if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
-    gather(grid ? grid_.order().data() : nullptr, c.response == ContactResponse::velocity);
+    // The grid's order as the last step's: the bodies' ids, radii and weights stand.
+    const bool same_order = grid && gathered_sorts_ == grid_.sorts();
+    gather(grid ? grid_.order().data() : nullptr, c.response == ContactResponse::velocity, same_order);
+    gathered_sorts_ = grid ? grid_.sorts() : kNoSort;
     relax_and_clamp(c.passes);
     if (c.response == ContactResponse::positions) {
         scatter();
@@ -307,7 +310,7 @@ void Solver::scatter_with_velocities() {
     finite_checked_ = !runaway.load(std::memory_order_relaxed);
 }
 
-void Solver::gather(const std::uint32_t* order, bool with_motion) {
+void Solver::gather(const std::uint32_t* order, bool with_motion, bool same_order) {
     // With motion: the velocity pass's inputs too, {x, y, x_prev or the kept velocity}.
     const std::vector<double>* q = with_motion ? kept_velocity() : nullptr;
     if (with_motion) {
@@ -315,6 +318,15 @@ void Solver::gather(const std::uint32_t* order, bool with_motion) {
         if (!q) q = &state_.x_prev;
     }
     parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
+        if (same_order) { // ids, radii, weights and materials are where the last gather put them
+            for (std::size_t k = begin; k < end; ++k) {
+                const std::uint32_t i = bodies_.id[k];
+                const double x = state_.x[2 * i], y = state_.x[2 * i + 1];
+                bodies_.body[k].x = x, bodies_.body[k].y = y;
+                if (q) motion_[k] = {x, y, (*q)[2 * i], (*q)[2 * i + 1]};
+            }
+            return;
+        }
         for (std::size_t k = begin; k < end; ++k) {
             const std::uint32_t i = order ? order[k] : static_cast<std::uint32_t>(k);
             const double x = state_.x[2 * i], y = state_.x[2 * i + 1];

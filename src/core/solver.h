@@ -64,7 +64,9 @@ private:
     void separate_initial_overlaps();
     /// state → bodies_ in `order` (null: id order); with_motion: also the velocity pass's inputs
     /// into motion_ (see solve_contact_velocities).
-    void gather(const std::uint32_t* order, bool with_motion = false);
+    /// same_order: `order` is the one the last gather used, so only the centres (and motion) are
+    /// copied.
+    void gather(const std::uint32_t* order, bool with_motion = false, bool same_order = false);
     void relax_and_clamp(int passes);
     void scatter();                  // bodies_ → state, carrying the velocity change
     void solve_impulses();           // the impulse pass, before the position passes
@@ -98,6 +100,8 @@ private:
     int separation_passes_ = 0;
     std::unique_ptr<ThreadPool> pool_;
     UniformGrid grid_;
+    static constexpr std::uint64_t kNoSort = ~std::uint64_t{0};
+    std::uint64_t gathered_sorts_ = kNoSort; // grid_.sorts() when resolve_collisions last gathered
     RelaxBodies bodies_;
     ContactLists contacts_;             // velocity pass: the pairs the last Gauss–Seidel pass listed
     bool contacts_listed_ = false;      // this step's relaxation filled contacts_
