@@ -193,28 +193,52 @@ void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<
     BodyPair* out = nullptr;
     std::size_t n = 0;
     if constexpr (kList) out = listed->data(), n = *count;
-    auto visit = [&](std::size_t i, std::size_t j) {
-        Body& p = b.body[i];
-        Body& q = b.body[j];
-        const double ex = q.x - p.x, ey = q.y - p.y, reach = p.r + q.r, e2 = ex * ex + ey * ey;
-        if constexpr (kList) {
-            const double near = reach * (1.0 + kContactTolerance + kContactListMargin);
-            out[n] = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)};
-            n += e2 < near * near;
-        }
-        // A miss leaves the chain of dependent pairs (the mask below would keep it in it);
-        // measured 40 against 65 ns per circle per pass on a settled pile.
-        if (!(e2 < reach * reach)) return;
-        double dx, dy, f;
-        if (!masked_factor(p, q, dx, dy, f)) { // coincident centres: the exact, rare path
-            push_pair(b, i, j);
-            return;
-        }
-        apply_pair(b, p, q, dx, dy, f);
-    };
     for (int cx = 0; cx < nx; ++cx) {
         const std::size_t c = static_cast<std::size_t>(cy) * nx + cx;
         for (std::size_t i = start[c]; i < start[c + 1]; ++i) {
+            // Circle i's centre is held in registers over its pairs and stored after them: no
+            // candidate is i itself, and the compiler, which cannot know that, would otherwise
+            // store and load it again between every two pairs, on the chain of dependent pairs.
+            // The rare paths that move it in memory (coincident centres, a wall) store it first
+            // and load it after.
+            Body& p = b.body[i];
+            double px = p.x, py = p.y;
+            const double pr = p.r, pw = p.w;
+            auto visit = [&](std::size_t j) {
+                Body& q = b.body[j];
+                const double ex = q.x - px, ey = q.y - py, reach = pr + q.r, e2 = ex * ex + ey * ey;
+                if constexpr (kList) {
+                    const double near = reach * (1.0 + kContactTolerance + kContactListMargin);
+                    out[n] = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)};
+                    n += e2 < near * near;
+                }
+                // A miss leaves the chain of dependent pairs (the mask below would keep it in
+                // it); measured 40 against 65 ns per circle per pass on a settled pile.
+                if (!(e2 < reach * reach)) return;
+                if (e2 == 0.0) [[unlikely]] { // coincident centres: the exact, rare path
+                    p.x = px, p.y = py;
+                    push_pair(b, i, j);
+                    px = p.x, py = p.y;
+                    return;
+                }
+                // masked_factor and apply_pair on (px, py), the same operations in the same order.
+                const double wsum = pw + q.w;
+                const double hit = static_cast<double>((e2 < reach * reach) & (wsum > 0.0));
+                const double reach_over_dist = std::sqrt(e2) * (reach / e2);
+                const double f = hit * (1.0 - reach_over_dist) / (wsum > 0.0 ? wsum : 1.0);
+                const double mx = pw * f * ex, my = pw * f * ey, qx = -q.w * f * ex, qy = -q.w * f * ey;
+                px += mx;
+                py += my;
+                q.x += qx;
+                q.y += qy;
+                if (b.walls && !(px >= pr && px <= b.width - pr && py >= pr && py <= b.height - pr &&
+                                 inside_window(b, q))) [[unlikely]] {
+                    p.x = px, p.y = py;
+                    stop_at_walls(b, p, q, mx, my);
+                    stop_at_walls(b, q, p, qx, qy);
+                    px = p.x, py = p.y;
+                }
+            };
             // The rest of this cell and the next one in the row are contiguous.
             const std::size_t same_hi = start[c + (cx + 1 < nx ? 2 : 1)];
             std::size_t lo = 0, hi = 0;
@@ -230,8 +254,9 @@ void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<
                     out = listed->data();
                 }
             }
-            for (std::size_t j = i + 1; j < same_hi; ++j) visit(i, j);
-            for (std::size_t j = lo; j < hi; ++j) visit(i, j);
+            for (std::size_t j = i + 1; j < same_hi; ++j) visit(j);
+            for (std::size_t j = lo; j < hi; ++j) visit(j);
+            p.x = px, p.y = py;
         }
     }
     if constexpr (kList) *count = n;
