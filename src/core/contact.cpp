@@ -142,6 +142,29 @@ inline void solve_row(std::vector<Motion>& m, const ContactRow& r) {
     c.vx += r.sj * dvn * r.nx, c.vy += r.sj * dvn * r.ny;
 }
 
+// solve_row over a list of rows, holding the velocity of a run of rows' common first circle
+// in registers: rows come in the position pass's order, so a circle's rows follow each other,
+// and storing and loading it between two of them sits on the chain of dependent rows. No
+// row's second circle is the first, so the held velocity is never read from memory stale.
+inline void solve_rows(std::vector<Motion>& m, const std::vector<ContactRow>& rows) {
+    if (rows.empty()) return;
+    std::uint32_t held = rows[0].i;
+    double avx = m[held].vx, avy = m[held].vy;
+    for (const ContactRow& r : rows) {
+        if (r.i != held) {
+            m[held].vx = avx, m[held].vy = avy;
+            held = r.i;
+            avx = m[held].vx, avy = m[held].vy;
+        }
+        Motion& c = m[r.j];
+        const double vn = r.nx * (c.vx - avx) + r.ny * (c.vy - avy);
+        const double dvn = inelastic_change(vn, r.an);
+        avx -= r.si * dvn * r.nx, avy -= r.si * dvn * r.ny;
+        c.vx += r.sj * dvn * r.nx, c.vy += r.sj * dvn * r.ny;
+    }
+    m[held].vx = avx, m[held].vy = avy;
+}
+
 // One wall: the circle touches it when within kContactTolerance of its radius; n points into
 // the window. The wall does not move: the circle takes the whole change.
 // A bounce (e > 0, approach past the threshold) also mirrors the position: the circle would
@@ -402,11 +425,7 @@ void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std:
     for (int sweep = 1; sweep < p.sweeps; ++sweep) {
         for (int parity = 0; parity < 2; ++parity) {
             const std::vector<std::vector<ContactRow>>& rows = scratch.rows[parity];
-            pool.run(rows.size(), [&](std::size_t t) {
-                with_kernels([&] {
-                    for (const ContactRow& r : rows[t]) solve_row(m, r);
-                });
-            });
+            pool.run(rows.size(), [&](std::size_t t) { with_kernels([&] { solve_rows(m, rows[t]); }); });
         }
         if (b.walls) walls<kMaterial, false>(b, m, p, pool);
     }
