@@ -90,13 +90,12 @@ inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactPa
         dvn = normal_change(vn, an, e, p.threshold);
     else
         dvn = inelastic_change(vn, an);
-    const double si = P.w / wsum, sj = Q.w / wsum;
+    const double si = P.w / wsum, sj = Q.w / wsum; // as solve_row works them out
     a.vx -= si * dvn * nx, a.vy -= si * dvn * ny;
     c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
     // Solved again in the later sweeps, unless it bounced (settle_bounces has the last word
     // on a bounced pair's velocities).
-    if (rows && !bounce)
-        rows->push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), nx, ny, si, sj, an});
+    if (rows && !bounce) rows->push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), nx, ny, an});
     if constexpr (kMaterial) {
         // A bounce is a collision of its own: the contacts met after it in this pass see the
         // approach it leaves (pairwise collisions one after the other, each keeping energy at
@@ -131,22 +130,30 @@ inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactPa
     }
 }
 
+// A contact's shares of a velocity change, sᵢ = wᵢ/(wᵢ + wⱼ) and sⱼ, as contact_pair has them.
+inline void shares(const RelaxBodies& b, const ContactRow& r, double& si, double& sj) {
+    const double wi = b.body[r.i].w, wj = b.body[r.j].w, wsum = wi + wj;
+    si = wi / wsum, sj = wj / wsum;
+}
+
 // A later sweep over one contact: its normal velocity set again from its approach, as the
 // first sweep set it (a bounced pair is not among the rows, so e plays no part).
-inline void solve_row(std::vector<Motion>& m, const ContactRow& r) {
+inline void solve_row(const RelaxBodies& b, std::vector<Motion>& m, const ContactRow& r) {
+    double si, sj;
+    shares(b, r, si, sj);
     Motion& a = m[r.i];
     Motion& c = m[r.j];
     const double vn = r.nx * (c.vx - a.vx) + r.ny * (c.vy - a.vy);
     const double dvn = inelastic_change(vn, r.an);
-    a.vx -= r.si * dvn * r.nx, a.vy -= r.si * dvn * r.ny;
-    c.vx += r.sj * dvn * r.nx, c.vy += r.sj * dvn * r.ny;
+    a.vx -= si * dvn * r.nx, a.vy -= si * dvn * r.ny;
+    c.vx += sj * dvn * r.nx, c.vy += sj * dvn * r.ny;
 }
 
 // solve_row over a list of rows, holding the velocity of a run of rows' common first circle
 // in registers: rows come in the position pass's order, so a circle's rows follow each other,
 // and storing and loading it between two of them sits on the chain of dependent rows. No
 // row's second circle is the first, so the held velocity is never read from memory stale.
-inline void solve_rows(std::vector<Motion>& m, const std::vector<ContactRow>& rows) {
+inline void solve_rows(const RelaxBodies& b, std::vector<Motion>& m, const std::vector<ContactRow>& rows) {
     if (rows.empty()) return;
     std::uint32_t held = rows[0].i;
     double avx = m[held].vx, avy = m[held].vy;
@@ -156,11 +163,13 @@ inline void solve_rows(std::vector<Motion>& m, const std::vector<ContactRow>& ro
             held = r.i;
             avx = m[held].vx, avy = m[held].vy;
         }
+        double si, sj;
+        shares(b, r, si, sj);
         Motion& c = m[r.j];
         const double vn = r.nx * (c.vx - avx) + r.ny * (c.vy - avy);
         const double dvn = inelastic_change(vn, r.an);
-        avx -= r.si * dvn * r.nx, avy -= r.si * dvn * r.ny;
-        c.vx += r.sj * dvn * r.nx, c.vy += r.sj * dvn * r.ny;
+        avx -= si * dvn * r.nx, avy -= si * dvn * r.ny;
+        c.vx += sj * dvn * r.nx, c.vy += sj * dvn * r.ny;
     }
     m[held].vx = avx, m[held].vy = avy;
 }
@@ -425,7 +434,7 @@ void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std:
     for (int sweep = 1; sweep < p.sweeps; ++sweep) {
         for (int parity = 0; parity < 2; ++parity) {
             const std::vector<std::vector<ContactRow>>& rows = scratch.rows[parity];
-            pool.run(rows.size(), [&](std::size_t t) { with_kernels([&] { solve_rows(m, rows[t]); }); });
+            pool.run(rows.size(), [&](std::size_t t) { with_kernels([&] { solve_rows(b, m, rows[t]); }); });
         }
         if (b.walls) walls<kMaterial, false>(b, m, p, pool);
     }
@@ -461,7 +470,7 @@ void velocity_pass_all_pairs(RelaxBodies& b, std::vector<Motion>& m, const Conta
             for (std::size_t j = i + 1; j < b.size(); ++j)
                 contact_pair<kMaterial>(b, m, p, i, j, &bounces, p.sweeps > 1 ? &rows : nullptr);
         for (int sweep = 1; sweep < p.sweeps; ++sweep) {
-            for (const ContactRow& r : rows) solve_row(m, r);
+            for (const ContactRow& r : rows) solve_row(b, m, r);
             if (b.walls) walls<kMaterial, false>(b, m, p, one);
         }
         settle_bounces(b, m, p, bounces);

@@ -44,12 +44,15 @@ struct Material {
 };
 
 /// A contact as the velocity pass's later sweeps see it: the pair, its unit normal from i
-/// to j, the shares sᵢ = wᵢ/(wᵢ + wⱼ), sⱼ, and its approach ṽₙ, none of which changes between
-/// sweeps (the positions do not move), so a sweep is a dot product and two updates.
+/// to j and its approach ṽₙ, none of which changes between sweeps (the positions do not
+/// move), so a sweep is a dot product and two updates. The shares sᵢ = wᵢ/(wᵢ + wⱼ), sⱼ are
+/// worked out again from the bodies, off the chain of rows: 32 bytes a row rather than 48
+/// (a dense pile of 100,000 writes and reads some 300,000 rows a step).
 struct ContactRow {
     std::uint32_t i, j;
-    double nx, ny, si, sj, an;
+    double nx, ny, an;
 };
+static_assert(sizeof(ContactRow) == 32);
 
 /// The velocity pass's scratch space, kept from step to step: per task, the pairs that bounced,
 /// and per parity the rows that the later sweeps solve again.
