@@ -62,10 +62,12 @@ inline void stop_at_walls(const RelaxBodies& b, Body& c, Body& partner, double m
     }
 }
 
-// The circle's centre is in [r, size - r] on both axes, where stop_at_walls keeps every push.
-inline bool inside_window(const RelaxBodies& b, const Body& c) {
-    return c.x >= c.r && c.x <= b.width - c.r && c.y >= c.r && c.y <= b.height - c.r;
+// The centre (x, y) of a circle of radius r is in [r, size - r] on both axes, where
+// stop_at_walls keeps every push.
+inline bool inside_window(const RelaxBodies& b, double x, double y, double r) {
+    return x >= r && x <= b.width - r && y >= r && y <= b.height - r;
 }
+inline bool inside_window(const RelaxBodies& b, const Body& c) { return inside_window(b, c.x, c.y, c.r); }
 
 // Move the pair by its correction factor f along (dx, dy) (see `correction`), walls included.
 // Both circles inside the window after the push: stop_at_walls would refuse nothing (it keeps
@@ -94,13 +96,15 @@ inline void push_pair(RelaxBodies& b, std::size_t i, std::size_t j) {
 // The masked form of `correction` for the hot loops: the same f where the pair overlaps and can
 // move, 0 elsewhere, with no branch on the outcome (in a dense pile it is a coin flip).
 // Coincident centres (d = 0) return false; the caller takes the exact path for them.
-inline bool masked_factor(const Body& p, const Body& q, double& dx, double& dy, double& f) {
-    dx = q.x - p.x;
-    dy = q.y - p.y;
+// Circle p is given by its centre (px, py), radius pr and weight pw (see gauss_seidel_row).
+inline bool masked_factor(double px, double py, double pr, double pw, const Body& q, double& dx, double& dy,
+                          double& f) {
+    dx = q.x - px;
+    dy = q.y - py;
     const double d2 = dx * dx + dy * dy;
     if (d2 == 0.0) [[unlikely]]
         return false;
-    const double reach = p.r + q.r, wsum = p.w + q.w;
+    const double reach = pr + q.r, wsum = pw + q.w;
     const double hit = static_cast<double>((d2 < reach * reach) & (wsum > 0.0));
     // f = (‖d‖ - reach) / (‖d‖ wsum) = (1 - reach/‖d‖) / wsum, with reach/‖d‖ = √d² · (reach/d²):
     // the square root and the division then run side by side rather than one after the other
@@ -108,6 +112,9 @@ inline bool masked_factor(const Body& p, const Body& q, double& dx, double& dy, 
     const double reach_over_dist = std::sqrt(d2) * (reach / d2);
     f = hit * (1.0 - reach_over_dist) / (wsum > 0.0 ? wsum : 1.0);
     return true;
+}
+inline bool masked_factor(const Body& p, const Body& q, double& dx, double& dy, double& f) {
+    return masked_factor(p.x, p.y, p.r, p.w, q, dx, dy, f);
 }
 
 // Bodies [begin, end) kept inside [0, width] × [0, height] (clamp_to_window), each flagged in
@@ -215,24 +222,20 @@ void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<
                 // A miss leaves the chain of dependent pairs (the mask below would keep it in
                 // it); measured 40 against 65 ns per circle per pass on a settled pile.
                 if (!(e2 < reach * reach)) return;
-                if (e2 == 0.0) [[unlikely]] { // coincident centres: the exact, rare path
+                double dx, dy, f;
+                if (!masked_factor(px, py, pr, pw, q, dx, dy, f)) [[unlikely]] { // coincident: the exact path
                     p.x = px, p.y = py;
                     push_pair(b, i, j);
                     px = p.x, py = p.y;
                     return;
                 }
-                // masked_factor and apply_pair on (px, py), the same operations in the same order.
-                const double wsum = pw + q.w;
-                const double hit = static_cast<double>((e2 < reach * reach) & (wsum > 0.0));
-                const double reach_over_dist = std::sqrt(e2) * (reach / e2);
-                const double f = hit * (1.0 - reach_over_dist) / (wsum > 0.0 ? wsum : 1.0);
-                const double mx = pw * f * ex, my = pw * f * ey, qx = -q.w * f * ex, qy = -q.w * f * ey;
+                // apply_pair on (px, py): the same operations in the same order.
+                const double mx = pw * f * dx, my = pw * f * dy, qx = -q.w * f * dx, qy = -q.w * f * dy;
                 px += mx;
                 py += my;
                 q.x += qx;
                 q.y += qy;
-                if (b.walls && !(px >= pr && px <= b.width - pr && py >= pr && py <= b.height - pr &&
-                                 inside_window(b, q))) [[unlikely]] {
+                if (b.walls && !(inside_window(b, px, py, pr) && inside_window(b, q))) [[unlikely]] {
                     p.x = px, p.y = py;
                     stop_at_walls(b, p, q, mx, my);
                     stop_at_walls(b, q, p, qx, qy);
