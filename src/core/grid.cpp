@@ -80,7 +80,7 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
         fy = fy < max_y ? fy : max_y;
     };
     run([&, nx, ny, last_x, last_y, cell_of](std::size_t t, std::size_t begin, std::size_t end) {
-        if (margin > 0.0 && keep) { // the last cell while within the margin of it (and in the grid)
+        if (keep) { // the last cell while within the margin of it (and in the grid)
             int changed = 0;
             for (std::size_t i = begin; i < end; ++i) {
                 double fx, fy;
