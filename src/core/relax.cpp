@@ -75,22 +75,27 @@ inline bool inside_window(const RelaxBodies& b, const Body& c) { return inside_w
 // the walls' min/max off the chain of dependent pairs; the branch is all but always taken in
 // a pile (pile_20k, 300 frames, 1 thread, medians of 8 alternating runs: 10.7 against 12.5
 // ms/frame).
-inline void apply_pair(RelaxBodies& b, Body& p, Body& q, double dx, double dy, double f) {
+// p's centre is (x, y): p.x and p.y themselves, or a copy the caller holds in registers
+// (gauss_seidel_row), stored into p only for the walls' rare path and loaded back after it.
+inline void apply_pair(RelaxBodies& b, Body& p, double& x, double& y, Body& q, double dx, double dy, double f) {
     const double px = p.w * f * dx, py = p.w * f * dy, qx = -q.w * f * dx, qy = -q.w * f * dy;
-    p.x += px;
-    p.y += py;
+    x += px;
+    y += py;
     q.x += qx;
     q.y += qy;
-    if (b.walls && !(inside_window(b, p) && inside_window(b, q))) [[unlikely]] {
+    if (b.walls && !(inside_window(b, x, y, p.r) && inside_window(b, q))) [[unlikely]] {
+        p.x = x, p.y = y;
         stop_at_walls(b, p, q, px, py);
         stop_at_walls(b, q, p, qx, qy);
+        x = p.x, y = p.y;
     }
 }
 
 inline void push_pair(RelaxBodies& b, std::size_t i, std::size_t j) {
     double dx, dy, f;
     if (!correction(b, i, j, dx, dy, f)) return;
-    apply_pair(b, b.body[i], b.body[j], dx, dy, f);
+    Body& p = b.body[i];
+    apply_pair(b, p, p.x, p.y, b.body[j], dx, dy, f);
 }
 
 // The masked form of `correction` for the hot loops: the same f where the pair overlaps and can
@@ -229,18 +234,7 @@ void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<
                     px = p.x, py = p.y;
                     return;
                 }
-                // apply_pair on (px, py): the same operations in the same order.
-                const double mx = pw * f * dx, my = pw * f * dy, qx = -q.w * f * dx, qy = -q.w * f * dy;
-                px += mx;
-                py += my;
-                q.x += qx;
-                q.y += qy;
-                if (b.walls && !(inside_window(b, px, py, pr) && inside_window(b, q))) [[unlikely]] {
-                    p.x = px, p.y = py;
-                    stop_at_walls(b, p, q, mx, my);
-                    stop_at_walls(b, q, p, qx, qy);
-                    px = p.x, py = p.y;
-                }
+                apply_pair(b, p, px, py, q, dx, dy, f);
             };
             // The rest of this cell and the next one in the row are contiguous.
             const std::size_t same_hi = start[c + (cx + 1 < nx ? 2 : 1)];
