@@ -90,7 +90,7 @@ inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactPa
         dvn = normal_change(vn, an, e, p.threshold);
     else
         dvn = inelastic_change(vn, an);
-    const double si = P.w / wsum, sj = Q.w / wsum; // as solve_row works them out
+    const double si = P.w / wsum, sj = Q.w / wsum; // as shares() works them out for the later sweeps
     a.vx -= si * dvn * nx, a.vy -= si * dvn * ny;
     c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
     // Solved again in the later sweeps, unless it bounced (settle_bounces has the last word
@@ -136,23 +136,12 @@ inline void shares(const RelaxBodies& b, const ContactRow& r, double& si, double
     si = wi / wsum, sj = wj / wsum;
 }
 
-// A later sweep over one contact: its normal velocity set again from its approach, as the
-// first sweep set it (a bounced pair is not among the rows, so e plays no part).
-inline void solve_row(const RelaxBodies& b, std::vector<Motion>& m, const ContactRow& r) {
-    double si, sj;
-    shares(b, r, si, sj);
-    Motion& a = m[r.i];
-    Motion& c = m[r.j];
-    const double vn = r.nx * (c.vx - a.vx) + r.ny * (c.vy - a.vy);
-    const double dvn = inelastic_change(vn, r.an);
-    a.vx -= si * dvn * r.nx, a.vy -= si * dvn * r.ny;
-    c.vx += sj * dvn * r.nx, c.vy += sj * dvn * r.ny;
-}
-
-// solve_row over a list of rows, holding the velocity of a run of rows' common first circle
-// in registers: rows come in the position pass's order, so a circle's rows follow each other,
-// and storing and loading it between two of them sits on the chain of dependent rows. No
-// row's second circle is the first, so the held velocity is never read from memory stale.
+// A later sweep over a list of contacts: each one's normal velocity set again from its
+// approach, as the first sweep set it (a bounced pair is not among the rows, so e plays no
+// part). The velocity of a run of rows' common first circle is held in registers: rows come
+// in the position pass's order, so a circle's rows follow each other, and storing and loading
+// it between two of them sits on the chain of dependent rows. No row's second circle is the
+// first, so the held velocity is never read from memory stale.
 inline void solve_rows(const RelaxBodies& b, std::vector<Motion>& m, const std::vector<ContactRow>& rows) {
     if (rows.empty()) return;
     std::uint32_t held = rows[0].i;
@@ -470,7 +459,7 @@ void velocity_pass_all_pairs(RelaxBodies& b, std::vector<Motion>& m, const Conta
             for (std::size_t j = i + 1; j < b.size(); ++j)
                 contact_pair<kMaterial>(b, m, p, i, j, &bounces, p.sweeps > 1 ? &rows : nullptr);
         for (int sweep = 1; sweep < p.sweeps; ++sweep) {
-            for (const ContactRow& r : rows) solve_row(b, m, r);
+            solve_rows(b, m, rows);
             if (b.walls) walls<kMaterial, false>(b, m, p, one);
         }
         settle_bounces(b, m, p, bounces);
