@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "contact.h"
 #include "grid.h"
@@ -25,6 +27,31 @@ RelaxBodies bodies(std::initializer_list<Body> list) {
 }
 
 double distance(const Body& p, const Body& q) { return std::hypot(q.x - p.x, q.y - p.y); }
+
+// exact_reciprocal, which the pass multiplies by in place of a division: true for powers of two
+// whose reciprocal is a normal number (every 7th from 2^-1022 to 2^1022), with x · inv equal to
+// x / w in every bit for 100 random x each over the whole range (subnormal and infinite
+// results included); false for any other w, which it leaves alone.
+TEST(Relax, ExactReciprocalGivesTheDivisionsBits) {
+    Rng rng(3);
+    for (int e = -1022; e <= 1022; e += 7) {
+        const double w = std::ldexp(1.0, e);
+        double inv = 0.0;
+        ASSERT_TRUE(exact_reciprocal(w, inv)) << w;
+        EXPECT_EQ(inv, std::ldexp(1.0, -e));
+        for (int k = 0; k < 100; ++k) {
+            const double x = (k % 2 ? -1.0 : 1.0) *
+                             std::ldexp(rng.uniform(1.0, 2.0), static_cast<int>(rng.uniform(-1070.0, 1020.0)));
+            ASSERT_EQ(std::bit_cast<std::uint64_t>(x * inv), std::bit_cast<std::uint64_t>(x / w)) << x << " / " << w;
+        }
+    }
+    for (double w : {3.0, 0.3, std::nextafter(1.0, 2.0), 0.0, -2.0, -0.0, std::ldexp(1.0, 1023), std::ldexp(1.0, -1030),
+                     std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+        double inv = 7.0;
+        EXPECT_FALSE(exact_reciprocal(w, inv)) << w;
+        EXPECT_EQ(inv, 7.0);
+    }
+}
 
 // One pass on one overlapping pair leaves it exactly touching, each circle having moved half the
 // overlap *away* from the other. (The slide's c₁ = c₁ - 0.5δû with δ < 0 would pull them

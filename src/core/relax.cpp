@@ -115,7 +115,15 @@ inline bool masked_factor(double px, double py, double pr, double pw, const Body
     // the square root and the division then run side by side rather than one after the other
     // (Gauss–Seidel is a chain of dependent pairs, so latency is its speed).
     const double reach_over_dist = std::sqrt(d2) * (reach / d2);
-    f = hit * (1.0 - reach_over_dist) / (wsum > 0.0 ? wsum : 1.0);
+    const double ws = wsum > 0.0 ? wsum : 1.0, share = hit * (1.0 - reach_over_dist);
+    // The last division is on the chain too. Where 1/ws is exact (ws a power of two: 2 for two
+    // circles of weight 1, as in every pile of unit masses or with the equal split), a multiply
+    // by it gives the same bits with a multiply's latency.
+    double inv;
+    if (exact_reciprocal(ws, inv)) [[likely]]
+        f = share * inv;
+    else
+        f = share / ws;
     return true;
 }
 inline bool masked_factor(const Body& p, const Body& q, double& dx, double& dy, double& f) {

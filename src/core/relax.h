@@ -5,6 +5,7 @@
 // with shares s₁ + s₂ = 1 (½ each by default, by inverse mass as an option, 0 for a static
 // circle). The slide writes c₁ = c₁ - 0.5δû; with its own δ < 0 that pulls the circles
 // together, against its "desloca no sentido contrário".
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <span>
@@ -75,6 +76,17 @@ void for_each_touching_wall(const RelaxBodies& b, Fn&& fn) {
     }
     for (std::size_t k = 8 * words; k < n; ++k)
         if (flag[k]) fn(k);
+}
+
+/// 1/w when it is exact, that is, when w is a power of two in the normal range (two circles of
+/// weight 1 have w = 2). x · inv then rounds exactly as x / w does, bit for bit, and costs a
+/// multiply's latency instead of a division's. False (inv untouched) for any other w.
+inline bool exact_reciprocal(double w, double& inv) {
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(w);
+    const std::uint64_t exponent = bits >> 52; // the sign bit as well: negative w is refused
+    if ((bits & ((std::uint64_t{1} << 52) - 1)) != 0 || exponent == 0 || exponent >= 2046) return false;
+    inv = std::bit_cast<double>((2046 - exponent) << 52); // 2^-(e - 1023), biased: 1023 - (e - 1023)
+    return true;
 }
 
 /// Direction to separate two circles whose centres coincide: a fixed pseudo-random unit vector
