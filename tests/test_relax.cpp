@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "constants.h"
 #include "contact.h"
 #include "grid.h"
 #include "relax.h"
@@ -266,6 +267,58 @@ TEST(Grid, CellsPartitionParticles) {
         }
     for (int s : seen) EXPECT_EQ(s, 1);
     EXPECT_GE(grid.cell(), 0.4);
+}
+
+// The counting sort splits the cells among the pool's tasks once a build has 2 × kChunkGrain
+// circles or more. 60,000 circles (up to 7 tasks), binned on 1, 2, 3 and 8 threads, with kept
+// cells, then moved and binned again four times (the later sorts split by the last sort's
+// cell starts, the first by equal numbers of cells): every thread count gives the same order
+// and cell starts, and the first build is the oracle's, ids stably sorted by the cell their
+// centre is in.
+TEST(Grid, SortIsTheSameOnAnyThreadCountAndSortsByCellThenId) {
+    const std::size_t n = 60000;
+    static_assert(kChunkGrain * 7 <= 60000);
+    std::vector<std::vector<std::uint32_t>> orders, starts;
+    for (unsigned threads : {1u, 2u, 3u, 8u}) {
+        ThreadPool pool(threads);
+        const RelaxBodies b = random_bodies(n, 23, 150.0, 0.2, 0.5);
+        std::vector<double> xy;
+        for (const Body& c : b.body) xy.push_back(c.x), xy.push_back(c.y);
+        UniformGrid grid;
+        grid.keep_cells(kCellHysteresis);
+        Rng rng(7);
+        std::vector<std::uint32_t> order, start;
+        for (int round = 0; round < 5; ++round) {
+            if (round > 0)
+                for (double& q : xy) q += rng.uniform(-0.3, 0.3);
+            grid.build(xy, 1.0, &pool);
+            order.insert(order.end(), grid.order().begin(), grid.order().end());
+            start.insert(start.end(), grid.cell_start().begin(), grid.cell_start().end());
+            if (round > 0) continue;
+            std::vector<std::uint32_t> cell(n), expected(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                const double fx = (xy[2 * i] - grid.origin_x()) / grid.cell();
+                const double fy = (xy[2 * i + 1] - grid.origin_y()) / grid.cell();
+                cell[i] = static_cast<std::uint32_t>(std::clamp(fy, 0.0, grid.ny() - 1.0)) * grid.nx() +
+                          static_cast<std::uint32_t>(std::clamp(fx, 0.0, grid.nx() - 1.0));
+                expected[i] = static_cast<std::uint32_t>(i);
+            }
+            std::stable_sort(expected.begin(), expected.end(),
+                             [&](std::uint32_t a, std::uint32_t c) { return cell[a] < cell[c]; });
+            ASSERT_TRUE(std::ranges::equal(grid.order(), expected)) << threads << " threads";
+            for (std::size_t k = 0; k < n; ++k) {
+                const std::uint32_t c = cell[grid.order()[k]];
+                ASSERT_LE(grid.cell_start()[c], k);
+                ASSERT_LT(k, grid.cell_start()[c + 1]);
+            }
+        }
+        orders.push_back(std::move(order));
+        starts.push_back(std::move(start));
+    }
+    for (std::size_t t = 1; t < orders.size(); ++t) {
+        EXPECT_EQ(orders[t], orders[0]) << t;
+        EXPECT_EQ(starts[t], starts[0]) << t;
+    }
 }
 
 // Jacobi on the grid equals Jacobi over all pairs up to the order in which each circle's

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace vbx {
 
@@ -111,17 +112,51 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     // pile at rest re-sorts nothing).
     if (same_grid && std::find(moved.begin(), moved.end(), 1) == moved.end()) return;
     ++sorts_;
-    start_.assign(cells + 1, 0);
+    // Counting sort, stable in id. Each task sorts its own range of cells: it reads every
+    // circle's cell but counts and places only those in its range, and counts the circles in
+    // the cells below the range for its offset, so no task waits for another and the result
+    // is the one-task result for any split. The ranges hold about equal numbers of circles by
+    // the last sort's cell starts when the grid has kept its size, else equal numbers of cells.
+    // (Per-task counts over all cells, summed across tasks, cost what they saved: with up to 4
+    // cells a circle each task's counts cover 4N cells; docs/performance.md.)
+    std::vector<std::uint32_t> bound(tasks + 1, static_cast<std::uint32_t>(cells));
+    const bool balanced = start_.size() == cells + 1 && order_.size() == n;
+    for (std::size_t t = 0; t < tasks; ++t)
+        bound[t] = balanced ? static_cast<std::uint32_t>(
+                                  std::lower_bound(start_.begin(), start_.end() - 1, t * n / tasks) - start_.begin())
+                            : static_cast<std::uint32_t>(t * cells / tasks);
+    start_.resize(cells + 1);
     order_.resize(n);
-    // start_[c] counts cell c, then holds the end of cell c; the circles are placed from the
-    // last id down, each just before the cell's end so far, which leaves start_[c] at the
+    std::uint32_t* __restrict const start = start_.data();
+    std::uint32_t* __restrict const order = order_.data();
+    // start[c] counts cell c, then holds the end of cell c; the circles are placed from the
+    // last id down, each just before the cell's end so far, which leaves start[c] at the
     // cell's beginning and each cell in id order (no cursor array to copy).
-    with_kernels([&] {
-        for (std::size_t i = 0; i < n; ++i) ++start_[cell_of_[i]];
-        for (std::size_t c = 1; c < cells; ++c) start_[c] += start_[c - 1];
-        start_[cells] = static_cast<std::uint32_t>(n);
-        for (std::size_t i = n; i-- > 0;) order_[--start_[cell_of_[i]]] = static_cast<std::uint32_t>(i);
+    // A single task sorts all cells and skips the range tests.
+    const auto sort_cells = [=, &bound](std::size_t t, auto all_cells) {
+        constexpr bool whole = decltype(all_cells)::value;
+        const std::uint32_t lo = bound[t], width = bound[t + 1] - lo;
+        const auto mine = [=](std::uint32_t c) { return whole || c - lo < width; };
+        std::fill(start + lo, start + lo + width, 0u);
+        std::uint32_t below = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t c = cell_of[i];
+            if constexpr (!whole) below += c < lo;
+            if (mine(c)) ++start[c];
+        }
+        for (std::uint32_t c = lo, end = below; c < lo + width; ++c) start[c] = end += start[c];
+        for (std::size_t i = n; i-- > 0;) {
+            const std::uint32_t c = cell_of[i];
+            if (mine(c)) order[--start[c]] = static_cast<std::uint32_t>(i);
+        }
+    };
+    run([&](std::size_t t, std::size_t, std::size_t) {
+        if (tasks == 1)
+            sort_cells(t, std::true_type{});
+        else
+            sort_cells(t, std::false_type{});
     });
+    start_[cells] = static_cast<std::uint32_t>(n);
 }
 
 std::vector<int> row_blocks(const UniformGrid& g, int first, int step, const ThreadPool& pool) {
