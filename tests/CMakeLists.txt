@@ -6,6 +6,7 @@ set(VERLETBOX_TESTS
   "test_integrators:core,exact"
   "test_exact:exact"
   "test_relax:core"
+  "test_thread_pool:core"
   "test_forces:scene,exact"
   "test_scene_load:scene,exact"
   "test_world_api:scene,exact"

@@ -29,17 +29,26 @@ public:
     static unsigned hardware_threads();
 
 private:
+    // A run is one word, claimed from without a lock: its generation (high 32 bits), its
+    // number of tasks (16 bits) and the next task to hand out (low 16 bits). A thread takes a
+    // task by one compare-and-swap that checks all three, so it can never take one of a run
+    // that has ended or of the next run, whose function it has not seen.
+    static constexpr std::size_t kMaxTasks = 0xffff;
+    static std::uint32_t generation_of(std::uint64_t run) { return static_cast<std::uint32_t>(run >> 32); }
+
     void work();
-    void drain(std::unique_lock<std::mutex>& lock);
+    void drain();
+    void run_batch(std::size_t tasks, const std::function<void(std::size_t)>& fn);
 
     std::vector<std::thread> workers_;
+    const std::function<void(std::size_t)>* fn_ = nullptr; // written before the run is published
+    alignas(64) std::atomic<std::uint64_t> run_{0};
+    alignas(64) std::atomic<std::size_t> finished_{0};
+    // Workers that found no run after spinning sleep on wake_; run() wakes them when any do.
+    alignas(64) std::atomic<int> sleepers_{0};
+    std::atomic<bool> stop_{false};
     std::mutex mutex_;
-    std::condition_variable wake_, done_;
-    const std::function<void(std::size_t)>* fn_ = nullptr;
-    std::size_t tasks_ = 0, next_ = 0, finished_ = 0;
-    std::atomic<std::uint64_t> generation_{0};
-    std::atomic<bool> all_done_{false}; // finished_ == tasks_, readable without the lock
-    bool stop_ = false;
+    std::condition_variable wake_;
 };
 
 } // namespace vbx
