@@ -269,15 +269,15 @@ TEST(Grid, CellsPartitionParticles) {
     EXPECT_GE(grid.cell(), 0.4);
 }
 
-// The counting sort splits the cells among the pool's tasks once a build has 2 × kChunkGrain
-// circles or more. 60,000 circles (up to 7 tasks), binned on 1, 2, 3 and 8 threads, with kept
+// The counting sort splits the cells among the pool's tasks once a build has kSortSplitCircles
+// circles (and 2 × kChunkGrain) or more. 60,000 circles (up to 7 tasks), binned on 1, 2, 3 and 8 threads, with kept
 // cells, then moved and binned again four times (the later sorts split by the last sort's
 // cell starts, the first by equal numbers of cells): every thread count gives the same order
 // and cell starts, and the first build is the oracle's, ids stably sorted by the cell their
 // centre is in.
 TEST(Grid, SortIsTheSameOnAnyThreadCountAndSortsByCellThenId) {
     const std::size_t n = 60000;
-    static_assert(kChunkGrain * 7 <= 60000);
+    static_assert(kChunkGrain * 7 <= 60000 && kSortSplitCircles <= 60000);
     std::vector<std::vector<std::uint32_t>> orders, starts;
     for (unsigned threads : {1u, 2u, 3u, 8u}) {
         ThreadPool pool(threads);

@@ -53,6 +53,12 @@ inline constexpr double kInitialSeparationSettled = 64.0 * std::numeric_limits<d
 /// faster below this). Chunking never changes results (every index is handled by one task).
 inline constexpr std::size_t kChunkGrain = 8192;
 
+/// The grid's counting sort is split among the pool's tasks from this many circles on (each
+/// task reads every circle's cell and sorts its own range of cells). Measured by stage on 2
+/// threads, whole runs: pile_100k's sorts took 905 ms split against 1224 ms on one task, but
+/// pile_20k's 365 against 290.
+inline constexpr std::size_t kSortSplitCircles = 50000;
+
 /// A coordinate past this magnitude stops the run as "runaway" (RunError, exit 3), like a NaN:
 /// squared in the kinetic energy and the contact tests it would overflow to infinity long
 /// before it became a NaN, and no scene's window is within 100 orders of magnitude of it.

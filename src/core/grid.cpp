@@ -118,13 +118,17 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     // is the one-task result for any split. The ranges hold about equal numbers of circles by
     // the last sort's cell starts when the grid has kept its size, else equal numbers of cells.
     // (Per-task counts over all cells, summed across tasks, cost what they saved: with up to 4
-    // cells a circle each task's counts cover 4N cells; docs/performance.md.)
-    std::vector<std::uint32_t> bound(tasks + 1, static_cast<std::uint32_t>(cells));
+    // cells a circle each task's counts cover 4N cells; docs/performance.md.) Below
+    // kSortSplitCircles one task sorts: the reads of every cell by each task cost more than
+    // the split saves.
+    const std::size_t sort_tasks = n >= kSortSplitCircles ? tasks : 1;
+    std::vector<std::uint32_t> bound(sort_tasks + 1, static_cast<std::uint32_t>(cells));
     const bool balanced = start_.size() == cells + 1 && order_.size() == n;
-    for (std::size_t t = 0; t < tasks; ++t)
-        bound[t] = balanced ? static_cast<std::uint32_t>(
-                                  std::lower_bound(start_.begin(), start_.end() - 1, t * n / tasks) - start_.begin())
-                            : static_cast<std::uint32_t>(t * cells / tasks);
+    for (std::size_t t = 0; t < sort_tasks; ++t)
+        bound[t] = balanced
+                       ? static_cast<std::uint32_t>(
+                             std::lower_bound(start_.begin(), start_.end() - 1, t * n / sort_tasks) - start_.begin())
+                       : static_cast<std::uint32_t>(t * cells / sort_tasks);
     start_.resize(cells + 1);
     order_.resize(n);
     std::uint32_t* __restrict const start = start_.data();
@@ -150,12 +154,10 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
             if (mine(c)) order[--start[c]] = static_cast<std::uint32_t>(i);
         }
     };
-    run([&](std::size_t t, std::size_t, std::size_t) {
-        if (tasks == 1)
-            sort_cells(t, std::true_type{});
-        else
-            sort_cells(t, std::false_type{});
-    });
+    if (sort_tasks > 1)
+        pool->run(sort_tasks, [&](std::size_t t) { with_kernels([&] { sort_cells(t, std::false_type{}); }); });
+    else
+        with_kernels([&] { sort_cells(0, std::true_type{}); });
     start_[cells] = static_cast<std::uint32_t>(n);
 }
 
