@@ -6,6 +6,10 @@
 //     void acceleration(double t, std::span<const double> q, std::span<const double> v,
 //                       std::span<double> a);
 // `v` is empty when the system's forces do not use velocity and the method has none to give.
+// It may also provide
+//     std::span<const double> constant_acceleration();
+// non-empty when A depends on neither t, q nor q' (gravity alone): the Verlet family then reads
+// it where it is instead of having it copied into the state every step.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -61,6 +65,21 @@ void eval(System& sys, IntegratorState& st, double t, std::span<const double> x,
     ++st.force_evals;
 }
 
+// A(t, x, v) for a step that reads it once, right after: the system's constant accelerations
+// in place when it has them (one force evaluation all the same), else written to `a`.
+template <class System>
+std::span<const double> eval_once(System& sys, IntegratorState& st, double t, std::span<const double> x,
+                                  std::span<const double> v, std::span<double> a) {
+    if constexpr (requires { sys.constant_acceleration(); }) {
+        if (const std::span<const double> c = sys.constant_acceleration(); !c.empty()) {
+            ++st.force_evals;
+            return c;
+        }
+    }
+    eval(sys, st, t, x, v, a);
+    return a;
+}
+
 // x_1 from x_0, v_0: the start every member of the Verlet family shares.
 template <class System, class Loop>
 void verlet_start(const IntegratorSettings& s, double h, System& sys, IntegratorState& st, const Loop& loop) {
@@ -76,10 +95,10 @@ void verlet_start(const IntegratorSettings& s, double h, System& sys, Integrator
 // x_{i+1} = x_i + (1 - δ)(x_i - x_{i-1}) + h² a; δ = 0 is plain Verlet (the Taylor sum gives
 // the minus sign in 2x_i - x_{i-1}; the slide's "+" is a typo).
 template <class Loop>
-void verlet_update(IntegratorState& st, double h, double delta, const Loop& loop) {
+void verlet_update(IntegratorState& st, double h, double delta, std::span<const double> a, const Loop& loop) {
     const double keep = 1.0 - delta;
     each(loop, st.dof(), [&](std::size_t i) {
-        const double next = st.x[i] + keep * (st.x[i] - st.x_prev[i]) + h * h * st.a[i];
+        const double next = st.x[i] + keep * (st.x[i] - st.x_prev[i]) + h * h * a[i];
         st.x_prev[i] = st.x[i];
         st.x[i] = next;
     });
@@ -115,8 +134,8 @@ void step(const IntegratorSettings& s, double h, System& sys, IntegratorState& s
             detail::verlet_start(s, h, sys, st, loop);
             break;
         }
-        eval(sys, st, st.t, st.x, none, st.a);
-        detail::verlet_update(st, h, s.method == Method::verlet_viscous ? s.delta : 0.0, loop);
+        detail::verlet_update(st, h, s.method == Method::verlet_viscous ? s.delta : 0.0,
+                              detail::eval_once(sys, st, st.t, st.x, none, st.a), loop);
         break;
 
     case Method::verlet_backward:
@@ -125,8 +144,10 @@ void step(const IntegratorSettings& s, double h, System& sys, IntegratorState& s
             break;
         }
         if (s.velocity_forces) detail::backward_velocity(st, h, st.v, loop);
-        eval(sys, st, st.t, st.x, s.velocity_forces ? std::span<const double>(st.v) : none, st.a);
-        detail::verlet_update(st, h, 0.0, loop);
+        detail::verlet_update(
+            st, h, 0.0,
+            detail::eval_once(sys, st, st.t, st.x, s.velocity_forces ? std::span<const double>(st.v) : none, st.a),
+            loop);
         break;
 
     case Method::verlet_pc:
@@ -144,10 +165,10 @@ void step(const IntegratorSettings& s, double h, System& sys, IntegratorState& s
                 st.v[i] = (predicted - st.x_prev[i]) / (2.0 * h);
             });
             eval(sys, st, st.t, st.x, st.v, st.a);
-        } else {
-            eval(sys, st, st.t, st.x, none, st.a); // no force uses v: nothing to predict
+            detail::verlet_update(st, h, 0.0, st.a, loop);
+        } else { // no force uses v: nothing to predict
+            detail::verlet_update(st, h, 0.0, detail::eval_once(sys, st, st.t, st.x, none, st.a), loop);
         }
-        detail::verlet_update(st, h, 0.0, loop);
         break;
 
     case Method::leapfrog:

@@ -116,15 +116,21 @@ std::vector<double>* Solver::kept_velocity() {
     return m == Method::leapfrog ? &state_.v_prev : velocity_is_state(m) ? &state_.v : nullptr;
 }
 
-void Solver::acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) {
+std::span<const double> Solver::constant_acceleration() {
     // Forces that change with neither t, x nor v (gravity, uniform winds) give every step the
-    // same accelerations: worked out once, then copied (a pile spent 5 % of its time on them).
-    if (constant_forces_) {
-        if (constant_a_.size() != a.size()) {
-            constant_a_.resize(a.size());
-            accelerations(t, x, v, constant_a_);
-        }
-        const double* from = constant_a_.data();
+    // same accelerations: worked out once, then read where they are (a pile spent 5 % of its
+    // time working them out again, and then 1.8 % of pile_100k's on 2 threads copying them).
+    if (!constant_forces_) return {};
+    if (constant_a_.size() != state_.dof()) {
+        constant_a_.resize(state_.dof());
+        accelerations(state_.t, state_.x, {}, constant_a_);
+    }
+    return constant_a_;
+}
+
+void Solver::acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) {
+    if (const std::span<const double> c = constant_acceleration(); !c.empty() && c.size() == a.size()) {
+        const double* from = c.data();
         double* to = a.data();
         parallel_chunks(size(), [=](std::size_t begin, std::size_t end) {
             std::copy(from + 2 * begin, from + 2 * end, to + 2 * begin);

@@ -55,9 +55,12 @@ public:
 
     /// q'' = f(t, x, v)/m for every coordinate: the System the integrators advance.
     void acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a);
+    /// The accelerations when the forces are constant (ForceSet::constant()), worked out once;
+    /// empty otherwise. The Verlet family reads them in place (integrators.h).
+    std::span<const double> constant_acceleration();
 
 private:
-    /// acceleration() worked out from the forces (acceleration() copies it when they are constant).
+    /// acceleration() worked out from the forces.
     void accelerations(double t, std::span<const double> x, std::span<const double> v, std::span<double> a);
     void integrate();
     void resolve_collisions();
@@ -84,7 +87,7 @@ private:
     IntegratorSettings settings_;
     double h_;
     ForceSet forces_;
-    bool constant_forces_ = false;   // ForceSet::constant(): acceleration() copies constant_a_
+    bool constant_forces_ = false;   // ForceSet::constant(): see constant_acceleration()
     std::vector<double> constant_a_; // the accelerations, once worked out
     IntegratorState state_;
     bool velocity_synced_ = true;
