@@ -136,6 +136,71 @@ TEST(HardCases, TouchingPileStartsWithoutEndlessSeparation) {
     EXPECT_LE(moved, 1e-12);
 }
 
+// The solver renumbers its arrays into grid order every few sorts (Solver::renumber). That must
+// change no bit of anything a user sees: a solver that renumbers at every sort is compared with
+// one that never does, at every frame, on pile_400 made to use every per-circle input (springs
+// and anchors between ids, static circles, restitution and friction, masses that differ, the
+// warm-started impulse pass) and on galton (static pegs) and hard_same_point (coincident
+// centres, whose push direction is drawn from the two ids), with the methods that keep a
+// velocity as state as well as Verlet, on 2 threads.
+TEST(Renumbering, ChangesNothingAUserSees) {
+    auto every_input = [](Scene s) {
+        for (std::size_t i = 0; i < s.particles.size(); ++i) {
+            ParticleDef& p = s.particles[i];
+            p.mass = 1.0 + static_cast<double>(i % 5);
+            if (i % 3 == 0) p.restitution = 0.5, p.friction = 0.3;
+            if (i >= 300 && i < 306) p.fixed = true;
+        }
+        for (std::uint32_t k = 0; k < 40; ++k) {
+            const Vec2 a = s.particles[2 * k].position, b = s.particles[2 * k + 1].position;
+            s.forces.springs.push_back({2 * k, 2 * k + 1, 50.0, std::hypot(a.x - b.x, a.y - b.y), 0.5});
+        }
+        for (std::uint32_t i = 100; i < 110; ++i)
+            s.forces.anchors.push_back({i, s.particles[i].position + Vec2{0.0, 0.5}, 20.0, 0.0, 0.2});
+        return s;
+    };
+    struct Variant {
+        std::string name;
+        Scene scene;
+    };
+    std::vector<Variant> variants;
+    const Scene pile = every_input(shipped("pile_400.toml"));
+    for (Method m : {Method::verlet, Method::leapfrog, Method::velocity_verlet}) {
+        Scene s = pile;
+        s.integrator.method = m;
+        variants.push_back({std::string("pile_400, ") + std::string(method_name(m)), s});
+    }
+    Scene warm = shipped("pile_400.toml");
+    warm.collisions->warm_start = true;
+    variants.push_back({"pile_400, warm start", warm});
+    variants.push_back({"galton", shipped("galton.toml")});
+    variants.push_back({"hard_same_point", shipped("hard_same_point.toml")});
+    for (Variant& v : variants) {
+        const Scene& s = v.scene;
+        Solver never(s, 2, 0), always(s, 2, 1);
+        const std::int64_t frames = std::min<std::int64_t>(s.steps() / s.substeps, 120);
+        for (std::int64_t f = 0; f < frames; ++f) {
+            for (int k = 0; k < s.substeps; ++k) never.step(), always.step();
+            ASSERT_TRUE(std::ranges::equal(never.positions(), always.positions())) << v.name << ", frame " << f;
+            ASSERT_TRUE(std::ranges::equal(never.velocities(), always.velocities())) << v.name << ", frame " << f;
+            ASSERT_EQ(never.kinetic_energy(), always.kinetic_energy()) << v.name << ", frame " << f;
+            ASSERT_EQ(never.potential_energy(), always.potential_energy()) << v.name << ", frame " << f;
+            const OverlapStats a = never.overlap_stats(), b = always.overlap_stats();
+            ASSERT_EQ(a.contacts, b.contacts) << v.name;
+            ASSERT_EQ(a.max_overlap, b.max_overlap) << v.name;
+            ASSERT_EQ(a.mean_overlap, b.mean_overlap) << v.name;
+            ASSERT_EQ(never.state_hash(), always.state_hash()) << v.name << ", frame " << f;
+        }
+        EXPECT_EQ(never.renumbers(), 0u) << v.name;
+        EXPECT_GT(always.renumbers(), 10u) << v.name; // it did renumber, many times
+        // The public acceleration of a state given by id, against the one that never renumbered.
+        std::vector<double> a1(2 * s.particles.size()), a2(a1.size());
+        never.acceleration_by_id(never.time(), never.positions(), never.velocities(), a1);
+        always.acceleration_by_id(always.time(), always.positions(), always.velocities(), a2);
+        EXPECT_EQ(a1, a2) << v.name;
+    }
+}
+
 // hard_coincident.toml: two coincident circles end exactly touching after the first step.
 TEST(HardCases, CoincidentCentres) {
     const Scene s = shipped("hard_coincident.toml");

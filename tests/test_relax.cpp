@@ -321,6 +321,51 @@ TEST(Grid, SortIsTheSameOnAnyThreadCountAndSortsByCellThenId) {
     }
 }
 
+// A caller that renumbers its circles into grid order (renumber()) and places them in id order gets
+// the grid order it would have got without renumbering, mapped to its new indices: the same
+// cells, and within each cell the same ids in the same order. 60,000 circles (the split sort)
+// on 1, 2 and 3 threads, five builds with moves between them, renumbered after the first two.
+TEST(Grid, RenumberedCirclesRankedByIdSortAsTheirIds) {
+    const std::size_t n = 60000;
+    static_assert(kSortSplitCircles <= 60000);
+    for (unsigned threads : {1u, 2u, 3u}) {
+        ThreadPool pool(threads);
+        const RelaxBodies b = random_bodies(n, 29, 150.0, 0.2, 0.5);
+        std::vector<double> xy; // by id
+        for (const Body& c : b.body) xy.push_back(c.x), xy.push_back(c.y);
+        UniformGrid by_id, by_slot;
+        by_id.keep_cells(kCellHysteresis);
+        by_slot.keep_cells(kCellHysteresis);
+        std::vector<std::uint32_t> id_of_slot(n);
+        for (std::size_t k = 0; k < n; ++k) id_of_slot[k] = static_cast<std::uint32_t>(k);
+        Rng rng(11);
+        for (int round = 0; round < 5; ++round) {
+            if (round > 0)
+                for (double& q : xy) q += rng.uniform(-0.3, 0.3);
+            std::vector<double> slots(2 * n);
+            for (std::size_t k = 0; k < n; ++k)
+                slots[2 * k] = xy[2 * id_of_slot[k]], slots[2 * k + 1] = xy[2 * id_of_slot[k] + 1];
+            by_id.build(xy, 1.0, &pool);
+            std::vector<std::uint32_t> slot_of_id(n);
+            for (std::size_t k = 0; k < n; ++k) slot_of_id[id_of_slot[k]] = static_cast<std::uint32_t>(k);
+            by_slot.build(slots, 1.0, &pool,
+                          round > 0 ? std::span<const std::uint32_t>(slot_of_id) : std::span<const std::uint32_t>());
+            ASSERT_TRUE(std::ranges::equal(by_slot.cell_start(), by_id.cell_start()))
+                << threads << " threads, " << round;
+            for (std::size_t k = 0; k < n; ++k)
+                ASSERT_EQ(id_of_slot[by_slot.order()[k]], by_id.order()[k])
+                    << threads << " threads, " << round << ", " << k;
+            if (round < 2) { // the caller takes the grid's order, and tells the grid so
+                std::vector<std::uint32_t> moved(n);
+                for (std::size_t k = 0; k < n; ++k) moved[k] = id_of_slot[by_slot.order()[k]];
+                id_of_slot = std::move(moved);
+                by_slot.renumber();
+                for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(by_slot.order()[k], k);
+            }
+        }
+    }
+}
+
 // Jacobi on the grid equals Jacobi over all pairs up to the order in which each circle's
 // corrections are summed (grid cells vs index order): agreement to rounding.
 // Gauss–Seidel visits pairs in another order than all-pairs (even rows, then odd rows), so its

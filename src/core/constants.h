@@ -4,6 +4,7 @@
 // speed or what is refused.
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 
 namespace vbx {
@@ -58,6 +59,13 @@ inline constexpr std::size_t kChunkGrain = 8192;
 /// threads, whole runs: pile_100k's sorts took 905 ms split against 1224 ms on one task, but
 /// pile_20k's 365 against 290.
 inline constexpr std::size_t kSortSplitCircles = 50000;
+
+/// Every this many grid sorts the solver's arrays take the grid's order (Solver::renumber), so
+/// that copying the circles into grid order and back reads and writes memory almost in order.
+/// A renumbering costs about what two steps' copies do, and the order decays slowly (a few
+/// circles change cell at a sort): in a first trial pile_100k ran as fast renumbering every 50
+/// sorts as every 400; at 64, 0.965x the time of never on 1 thread (docs/performance.md).
+inline constexpr std::uint64_t kRenumberSorts = 64;
 
 /// A coordinate past this magnitude stops the run as "runaway" (RunError, exit 3), like a NaN:
 /// squared in the kinetic energy and the contact tests it would overflow to infinity long

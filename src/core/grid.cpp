@@ -9,7 +9,8 @@
 
 namespace vbx {
 
-void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool* pool) {
+void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool* pool,
+                        std::span<const std::uint32_t> placing) {
     const std::size_t n = xy.size() / 2;
     const std::size_t tasks =
         pool ? std::min<std::size_t>(pool->threads(), std::max<std::size_t>(1, n / kChunkGrain)) : 1;
@@ -134,8 +135,9 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     std::uint32_t* __restrict const start = start_.data();
     std::uint32_t* __restrict const order = order_.data();
     // start[c] counts cell c, then holds the end of cell c; the circles are placed from the
-    // last id down, each just before the cell's end so far, which leaves start[c] at the
-    // cell's beginning and each cell in id order (no cursor array to copy).
+    // last index (or the last of `placing`) down, each just before the cell's end so far, which
+    // leaves start[c] at the cell's beginning and each cell in index (or `placing`) order, with
+    // no cursor array to copy.
     // A single task sorts all cells and skips the range tests.
     const auto sort_cells = [=, &bound](std::size_t t, auto all_cells) {
         constexpr bool whole = decltype(all_cells)::value;
@@ -149,9 +151,11 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
             if (mine(c)) ++start[c];
         }
         for (std::uint32_t c = lo, end = below; c < lo + width; ++c) start[c] = end += start[c];
-        for (std::size_t i = n; i-- > 0;) {
+        const std::uint32_t* __restrict const visit = placing.data();
+        for (std::size_t r = n; r-- > 0;) {
+            const std::uint32_t i = visit ? visit[r] : static_cast<std::uint32_t>(r);
             const std::uint32_t c = cell_of[i];
-            if (mine(c)) order[--start[c]] = static_cast<std::uint32_t>(i);
+            if (mine(c)) order[--start[c]] = i;
         }
     };
     if (sort_tasks > 1)
@@ -159,6 +163,20 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     else
         with_kernels([&] { sort_cells(0, std::true_type{}); });
     start_[cells] = static_cast<std::uint32_t>(n);
+}
+
+void UniformGrid::renumber() {
+    const std::size_t n = order_.size();
+    auto move = [&](auto& v) {
+        if (v.size() != n) return;
+        auto moved = v;
+        for (std::size_t k = 0; k < n; ++k) moved[k] = v[order_[k]];
+        v.swap(moved);
+    };
+    move(cell_of_);
+    move(last_cx_);
+    move(last_cy_);
+    for (std::size_t k = 0; k < n; ++k) order_[k] = static_cast<std::uint32_t>(k);
 }
 
 std::vector<int> row_blocks(const UniformGrid& g, int first, int step, const ThreadPool& pool) {

@@ -14,7 +14,15 @@ public:
     /// Bin 2D centres (x0 y0 x1 y1 …) into cells of at least `min_cell` over the centres'
     /// bounding box (a pile fills a fraction of its window: fewer cells to clear and walk).
     /// Grows the cell when the box would need more than max(4N, 4096) cells.
-    void build(std::span<const double> xy, double min_cell, ThreadPool* pool = nullptr);
+    /// `placing` (empty, or a permutation of the circles): circles of one cell are in its order
+    /// instead of by index, so that a caller that has renumbered its circles (renumber()) and
+    /// passes them in order of id keeps the order of ids.
+    void build(std::span<const double> xy, double min_cell, ThreadPool* pool = nullptr,
+               std::span<const std::uint32_t> placing = {});
+
+    /// The caller has moved circle order()[k] to index k (its arrays now in grid order): the
+    /// grid's memory of each circle's cell moves with it, and order() becomes 0, 1, 2, … .
+    void renumber();
 
     /// From the next build on, each circle stays in the cell it had at the last build while its
     /// centre is within `margin` (a fraction of a cell) outside it. Cells are then
@@ -29,7 +37,8 @@ public:
     double cell() const { return cell_; }
     double origin_x() const { return x0_; }
     double origin_y() const { return y0_; }
-    /// Particle ids of cell c are order()[cell_start()[c] … cell_start()[c + 1]), ascending.
+    /// Indices of cell c are order()[cell_start()[c] … cell_start()[c + 1]), ascending (in
+    /// `placing` order when build() had one).
     std::span<const std::uint32_t> order() const { return order_; }
     std::span<const std::uint32_t> cell_start() const { return start_; }
     /// How many builds have sorted the circles afresh: while it stays the same, so do order()

@@ -27,9 +27,9 @@ void Solver::parallel_chunks(std::size_t n, Fn&& fn) {
     pool_->run(tasks, [&](std::size_t t) { with_kernels([&] { fn(t * n / tasks, (t + 1) * n / tasks); }); });
 }
 
-Solver::Solver(const WorldDef& def, unsigned threads)
-    : settings_(def.integrator), h_(def.h), forces_(def.forces), state_(2 * def.particles.size()),
-      collisions_(def.collisions), width_(def.width), height_(def.height),
+Solver::Solver(const WorldDef& def, unsigned threads, std::uint64_t renumber_sorts)
+    : renumber_sorts_(renumber_sorts), settings_(def.integrator), h_(def.h), forces_(def.forces),
+      state_(2 * def.particles.size()), collisions_(def.collisions), width_(def.width), height_(def.height),
       pool_(std::make_unique<ThreadPool>(std::max(1u, threads))) {
     settings_.velocity_forces = settings_.velocity_forces || forces_.needs_velocity();
     constant_forces_ = forces_.constant();
@@ -56,9 +56,11 @@ Solver::Solver(const WorldDef& def, unsigned threads)
     const bool by_mass = collisions_ && collisions_->split == MassSplit::mass;
     share_weight_.resize(n);
     for (std::size_t i = 0; i < n; ++i) share_weight_[i] = fixed_[i] ? 0.0 : (by_mass ? inv_mass_[i] : 1.0);
+    by_id_ = {def.forces, mass_, inv_mass_, radius_, fixed_}; // the arrays below move with renumber()
     grid_.keep_cells(kCellHysteresis);
     bodies_.body.resize(n);
     bodies_.id.resize(n);
+    slot_.resize(n);
     bodies_.walls = collisions_ && collisions_->window;
     bodies_.width = width_;
     bodies_.height = height_;
@@ -102,7 +104,7 @@ void Solver::separate_initial_overlaps() {
                 std::max({moved, std::abs(bodies_.body[k].x - before[k].x), std::abs(bodies_.body[k].y - before[k].y)});
         if (!(moved > settled)) return;
         for (std::size_t k = 0; k < size(); ++k) {
-            const std::size_t i = bodies_.id[k];
+            const std::size_t i = slot_[k];
             state_.x[2 * i] = bodies_.body[k].x;
             state_.x[2 * i + 1] = bodies_.body[k].y;
         }
@@ -140,27 +142,41 @@ void Solver::acceleration(double t, std::span<const double> x, std::span<const d
     accelerations(t, x, v, a);
 }
 
+void Solver::acceleration_by_id(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) {
+    if (id_of_slot_.empty()) { // slot = id
+        acceleration(t, x, v, a);
+        return;
+    }
+    accelerations({by_id_.forces, by_id_.mass, by_id_.inv_mass, by_id_.fixed}, t, x, v, a);
+}
+
 void Solver::accelerations(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) {
-    const ForceInputs in{x, v, mass_, fixed_};
-    const bool springs = !forces_.springs.empty();
+    accelerations({forces_, mass_, inv_mass_, fixed_}, t, x, v, a);
+}
+
+void Solver::accelerations(const ForceParticles& p, double t, std::span<const double> x, std::span<const double> v,
+                           std::span<double> a) {
+    const ForceInputs in{x, v, p.mass, p.fixed};
+    const bool springs = !p.forces.springs.empty();
+    const std::span<const double> inv_mass = p.inv_mass;
     // Per-particle forces in parallel ranges; springs (two particles each) after, in order.
     auto per_particle = [&](std::size_t begin, std::size_t end) {
         std::fill(a.begin() + 2 * begin, a.begin() + 2 * end, 0.0);
-        if (forces_.empty()) return;
-        accumulate_particle_forces(forces_, t, in, a, begin, end);
+        if (p.forces.empty()) return;
+        accumulate_particle_forces(p.forces, t, in, a, begin, end);
         if (springs) return; // a = f/m once the springs are in
         for (std::size_t i = begin; i < end; ++i) {
-            a[2 * i] *= inv_mass_[i];
-            a[2 * i + 1] *= inv_mass_[i];
+            a[2 * i] *= inv_mass[i];
+            a[2 * i + 1] *= inv_mass[i];
         }
     };
     parallel_chunks(size(), per_particle);
     if (!springs) return;
-    accumulate_spring_forces(forces_, in, a);
+    accumulate_spring_forces(p.forces, in, a);
     parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
-            a[2 * i] *= inv_mass_[i];
-            a[2 * i + 1] *= inv_mass_[i];
+            a[2 * i] *= inv_mass[i];
+            a[2 * i + 1] *= inv_mass[i];
         }
     });
 }
@@ -184,7 +200,10 @@ void Solver::resolve_collisions() {
     const CollisionDef& c = *collisions_;
     const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
     if (c.warm_start && contacts_listed_) solve_impulses(); // the last step's contacts, in its grid order
-    if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
+    if (grid) {
+        grid_.build(state_.x, max_diameter_, pool_.get(), slot_of_id_); // cells in id order
+        if (renumber_sorts_ > 0 && grid_.sorts() - renumbered_at_ >= renumber_sorts_) renumber();
+    }
     // The grid's order as the last step's: the bodies' ids, radii and weights stand.
     const bool same_order = grid && gathered_sorts_ == grid_.sorts();
     gather(grid ? grid_.order().data() : nullptr, c.response == ContactResponse::velocity, same_order);
@@ -229,7 +248,7 @@ void Solver::solve_impulses() {
     motion_.resize(size());
     parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
-            const auto [vx, vy] = step_velocity(bodies_.id[k], kept);
+            const auto [vx, vy] = step_velocity(slot_[k], kept);
             motion_[k] = {vx, vy, vx, vy};
         }
     });
@@ -237,7 +256,7 @@ void Solver::solve_impulses() {
     std::swap(impulses_[0], impulses_[1]);
     parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
-            const std::size_t i = bodies_.id[k];
+            const std::size_t i = slot_[k];
             const Motion& v = motion_[k];
             const double dx = v.vx - v.ax, dy = v.vy - v.ay;
             state_.x[2 * i] += h_ * dx, state_.x[2 * i + 1] += h_ * dy;
@@ -297,7 +316,7 @@ void Solver::scatter_with_velocities() {
         bool any = false; // check_finite's test, on every centre as it is written
         for (std::size_t k = begin; k < end; ++k) {
             any |= is_runaway(bodies_.body[k].x) | is_runaway(bodies_.body[k].y);
-            const std::size_t i = bodies_.id[k];
+            const std::size_t i = slot_[k];
             const Body& b = bodies_.body[k];
             const Motion& v = motion_[k];
             state_.x[2 * i] = b.x;
@@ -323,10 +342,11 @@ void Solver::gather(const std::uint32_t* order, bool with_motion, bool same_orde
         motion_.resize(size());
         if (!q) q = &state_.x_prev;
     }
+    const std::uint32_t* ids = id_of_slot_.empty() ? nullptr : id_of_slot_.data();
     parallel_chunks(size(), [&](std::size_t begin, std::size_t end) {
         if (same_order) { // ids, radii, weights and materials are where the last gather put them
             for (std::size_t k = begin; k < end; ++k) {
-                const std::uint32_t i = bodies_.id[k];
+                const std::uint32_t i = slot_[k];
                 const double x = state_.x[2 * i], y = state_.x[2 * i + 1];
                 bodies_.body[k].x = x, bodies_.body[k].y = y;
                 if (q) motion_[k] = {x, y, (*q)[2 * i], (*q)[2 * i + 1]};
@@ -336,7 +356,8 @@ void Solver::gather(const std::uint32_t* order, bool with_motion, bool same_orde
         for (std::size_t k = begin; k < end; ++k) {
             const std::uint32_t i = order ? order[k] : static_cast<std::uint32_t>(k);
             const double x = state_.x[2 * i], y = state_.x[2 * i + 1];
-            bodies_.id[k] = i;
+            slot_[k] = i;
+            bodies_.id[k] = ids ? ids[i] : i;
             bodies_.body[k] = {x, y, radius_[i], share_weight_[i]};
             if (contact_.material) material_k_[k] = material_[i];
             if (q) motion_[k] = {x, y, (*q)[2 * i], (*q)[2 * i + 1]};
@@ -350,7 +371,7 @@ void Solver::scatter() {
     std::vector<double>* v = kept_velocity();
     parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
-            const std::size_t i = bodies_.id[k];
+            const std::size_t i = slot_[k];
             const Body& b = bodies_.body[k];
             if (v) {
                 (*v)[2 * i] += (b.x - state_.x[2 * i]) / h_;
@@ -365,7 +386,7 @@ void Solver::scatter() {
 
 OverlapStats Solver::overlap_stats() {
     if (!collisions_ || !collisions_->circles) return {};
-    return overlap_stats_of(state_.x, radius_, fixed_, pool_.get());
+    return overlap_stats_of(positions(), by_id_.radius, by_id_.fixed, pool_.get());
 }
 
 void Solver::check_finite() {
@@ -388,11 +409,76 @@ void Solver::check_finite() {
         if (runaway(px) || runaway(py))
             throw RunError(fmt::format("step {} (t = {:g} s): particle {} has a non-finite or runaway position "
                                        "({}, {}); the step is likely unstable for this scene (see `verletbox check`)",
-                                       state_.step, state_.t, i, px, py));
+                                       state_.step, state_.t, id_of_slot_.empty() ? i : id_of_slot_[i], px, py));
     }
 }
 
+// The grid's order becomes the slots' order: each array indexed by slot moves circle
+// order()[k] to slot k, and the springs' and anchors' ends move with their circles. The
+// gather and the write-back then read and write the state almost in order (each sort after
+// this one moves a few circles) instead of a cache miss a circle (docs/architecture.md
+// "Slots"). The same bits: every per-circle result is the same arithmetic on the same
+// numbers, the grid places each cell's circles in id order (slot_of_id_), and every sum over
+// circles runs over ids.
+void Solver::renumber() {
+    const std::span<const std::uint32_t> order = grid_.order();
+    const std::size_t n = size();
+    if (id_of_slot_.empty()) {
+        id_of_slot_.resize(n);
+        for (std::size_t k = 0; k < n; ++k) id_of_slot_[k] = static_cast<std::uint32_t>(k);
+    }
+    auto move = [&](auto& v, std::size_t width) {
+        if (v.size() != width * n) return; // not in use (the kept velocity of another method, material)
+        auto moved = v;
+        parallel_chunks(n, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t k = begin; k < end; ++k)
+                for (std::size_t c = 0; c < width; ++c) moved[width * k + c] = v[width * order[k] + c];
+        });
+        v.swap(moved);
+    };
+    move(id_of_slot_, 1);
+    slot_of_id_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) slot_of_id_[id_of_slot_[k]] = static_cast<std::uint32_t>(k);
+    move(mass_, 1), move(inv_mass_, 1), move(radius_, 1), move(group_, 1), move(fixed_, 1);
+    move(share_weight_, 1), move(material_, 1);
+    move(state_.x, 2), move(state_.v, 2), move(state_.x_prev, 2), move(state_.v_prev, 2), move(state_.a, 2);
+    move(constant_a_, 2);
+    std::vector<std::uint32_t> slot_of(n); // the new slot of each old one
+    for (std::size_t k = 0; k < n; ++k) slot_of[order[k]] = static_cast<std::uint32_t>(k);
+    for (Spring& sp : forces_.springs) sp.a = slot_of[sp.a], sp.b = slot_of[sp.b];
+    for (AnchorSpring& an : forces_.anchors) an.particle = slot_of[an.particle];
+    grid_.renumber();
+    renumbered_at_ = grid_.sorts();
+    ++renumbers_;
+    gathered_sorts_ = kNoSort; // the bodies' slots have moved
+}
+
+// A per-slot array of two numbers a circle (x and y), by id, in `out`.
+std::span<const double> Solver::by_id(std::span<const double> slots, std::vector<double>& out) const {
+    if (id_of_slot_.empty()) return slots;
+    out.resize(slots.size());
+    const std::size_t n = id_of_slot_.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = id_of_slot_[k];
+        out[2 * i] = slots[2 * k], out[2 * i + 1] = slots[2 * k + 1];
+    }
+    return out;
+}
+
+std::span<const double> Solver::positions() const {
+    if (id_of_slot_.empty()) return state_.x;
+    if (positions_at_ != state_.step) positions_at_ = state_.step, by_id(state_.x, x_by_id_);
+    return x_by_id_;
+}
+
 std::span<const double> Solver::velocities() {
+    const std::span<const double> v = velocities_in_slots();
+    if (id_of_slot_.empty()) return v;
+    if (velocities_at_ != state_.step) velocities_at_ = state_.step, by_id(v, v_by_id_);
+    return v_by_id_;
+}
+
+std::span<const double> Solver::velocities_in_slots() {
     if (velocity_synced_) return state_.v;
     velocity_synced_ = true;
     if (!collisions_ || state_.step == 0) {
@@ -415,15 +501,17 @@ double Solver::kinetic_energy() {
     const auto v = velocities();
     double e = 0.0;
     for (std::size_t i = 0; i < size(); ++i)
-        if (!fixed_[i]) e += 0.5 * mass_[i] * (v[2 * i] * v[2 * i] + v[2 * i + 1] * v[2 * i + 1]);
+        if (!by_id_.fixed[i]) e += 0.5 * by_id_.mass[i] * (v[2 * i] * v[2 * i] + v[2 * i + 1] * v[2 * i + 1]);
     return e;
 }
 
-double Solver::potential_energy() const { return vbx::potential_energy(forces_, {state_.x, {}, mass_, fixed_}); }
+double Solver::potential_energy() const {
+    return vbx::potential_energy(by_id_.forces, {positions(), {}, by_id_.mass, by_id_.fixed});
+}
 
 std::string Solver::state_hash() {
     StateHash hash;
-    hash.add(state_.x);
+    hash.add(positions());
     hash.add(velocities());
     return hash.hex();
 }

@@ -1,6 +1,8 @@
 #pragma once
-// The solver behind vbx::World (verletbox/world.h): the particle world's flat arrays indexed by
-// particle id, the grid and the contact passes, advanced by Solver::step().
+// The solver behind vbx::World (verletbox/world.h): the particle world's flat arrays, the grid
+// and the contact passes, advanced by Solver::step(). Inside, the arrays are indexed by slot,
+// which starts as the particle id and becomes the grid's order from time to time (renumber());
+// everything public speaks ids.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -12,6 +14,7 @@
 
 #include <verletbox/world_def.h>
 
+#include "constants.h"
 #include "contact.h"
 #include "forces.h"
 #include "grid.h"
@@ -25,7 +28,9 @@ namespace vbx {
 class Solver {
 public:
     /// `def` already checked (check_world_def). `threads`: workers for the parallel stages.
-    Solver(const WorldDef& def, unsigned threads);
+    /// `renumber_sorts`: grid sorts between renumberings (renumber()), 0 for none; the results
+    /// are the same bits whatever it is.
+    Solver(const WorldDef& def, unsigned threads, std::uint64_t renumber_sorts = kRenumberSorts);
     ~Solver();
 
     /// One step h: integrate the declared forces, relax overlaps and clamp to the window (when
@@ -36,14 +41,16 @@ public:
     double time() const { return state_.t; }
     std::int64_t steps_taken() const { return state_.step; }
     std::int64_t force_evaluations() const { return state_.force_evals; }
-    std::span<const double> positions() const { return state_.x; } // 2N, x0 y0 x1 y1 …
+    std::span<const double> positions() const; // 2N, x0 y0 x1 y1 … by id
     /// Velocities at the current time (reconstructed for the Verlet family; see sync_velocity).
     std::span<const double> velocities();
-    std::span<const double> masses() const { return mass_; }
-    std::span<const double> radii() const { return radius_; }
-    std::span<const std::uint8_t> fixed() const { return fixed_; }
+    std::span<const double> masses() const { return by_id_.mass; }
+    std::span<const double> radii() const { return by_id_.radius; }
+    std::span<const std::uint8_t> fixed() const { return by_id_.fixed; }
     /// Passes the initial separation of overlapping circles took (0 without collisions).
     int separation_passes() const { return separation_passes_; }
+    /// How many times the arrays have taken the grid's order (renumber()).
+    std::uint64_t renumbers() const { return renumbers_; }
 
     double kinetic_energy();
     /// Overlaps and contacts of the current state (none without collisions).
@@ -53,15 +60,30 @@ public:
     /// FNV-1a over the raw bits of positions and velocities at the current time.
     std::string state_hash();
 
-    /// q'' = f(t, x, v)/m for every coordinate: the System the integrators advance.
+    /// q'' = f(t, x, v)/m for every coordinate, by slot: the System the integrators advance.
     void acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a);
+    /// The same for a state given by id (World::acceleration).
+    void acceleration_by_id(double t, std::span<const double> x, std::span<const double> v, std::span<double> a);
     /// The accelerations when the forces are constant (ForceSet::constant()), worked out once;
     /// empty otherwise. The Verlet family reads them in place (integrators.h).
     std::span<const double> constant_acceleration();
 
 private:
+    std::uint64_t renumber_sorts_;
+    /// What the forces read of the particles: by slot, or by id.
+    struct ForceParticles {
+        const ForceSet& forces;
+        std::span<const double> mass, inv_mass;
+        std::span<const std::uint8_t> fixed;
+    };
     /// acceleration() worked out from the forces.
     void accelerations(double t, std::span<const double> x, std::span<const double> v, std::span<double> a);
+    void accelerations(const ForceParticles& p, double t, std::span<const double> x, std::span<const double> v,
+                       std::span<double> a);
+    /// Every kRenumberSorts grid sorts: the slots take the grid's order.
+    void renumber();
+    std::span<const double> by_id(std::span<const double> slots, std::vector<double>& out) const;
+    std::span<const double> velocities_in_slots();
     void integrate();
     void resolve_collisions();
     void separate_initial_overlaps();
@@ -91,9 +113,21 @@ private:
     std::vector<double> constant_a_; // the accelerations, once worked out
     IntegratorState state_;
     bool velocity_synced_ = true;
+    // By slot. The slot of the body in grid place k is slot_[k]; its id is id_of_slot_[slot],
+    // or the slot itself while id_of_slot_ is empty (before the first renumber()).
     std::vector<double> mass_, inv_mass_, radius_;
     std::vector<std::uint32_t> group_;
     std::vector<std::uint8_t> fixed_;
+    std::vector<std::uint32_t> id_of_slot_, slot_of_id_, slot_;
+    std::uint64_t renumbered_at_ = 0; // grid_.sorts() at the last renumber()
+    std::uint64_t renumbers_ = 0;
+    struct ById { // as the definition gave them, for the public accessors
+        ForceSet forces;
+        std::vector<double> mass, inv_mass, radius;
+        std::vector<std::uint8_t> fixed;
+    } by_id_;
+    mutable std::vector<double> x_by_id_, v_by_id_; // positions() and velocities() by id, at step
+    mutable std::int64_t positions_at_ = -1, velocities_at_ = -1;
     std::vector<double> share_weight_;    // relaxation: 1 or 1/m, 0 for static circles
     std::vector<std::uint8_t> chunk_bad_; // check_finite: one flag a thread
     bool finite_checked_ = false;         // this step's write-back found every centre finite

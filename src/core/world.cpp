@@ -91,7 +91,7 @@ double World::potential_energy() const { return solver_->potential_energy(); }
 OverlapStats World::overlap_stats() const { return solver_->overlap_stats(); }
 std::string World::state_hash() const { return solver_->state_hash(); }
 void World::acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) const {
-    solver_->acceleration(t, x, v, a);
+    solver_->acceleration_by_id(t, x, v, a);
 }
 
 } // namespace vbx
