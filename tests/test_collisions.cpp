@@ -142,7 +142,8 @@ TEST(HardCases, TouchingPileStartsWithoutEndlessSeparation) {
 // and anchors between ids, static circles, restitution and friction, masses that differ, the
 // warm-started impulse pass) and on galton (static pegs) and hard_same_point (coincident
 // centres, whose push direction is drawn from the two ids), with the methods that keep a
-// velocity as state as well as Verlet, on 2 threads.
+// velocity as state as well as Verlet, on 2 threads. The positions stay one array that
+// follows the world (the Python module hands out views of it).
 TEST(Renumbering, ChangesNothingAUserSees) {
     auto every_input = [](Scene s) {
         for (std::size_t i = 0; i < s.particles.size(); ++i) {
@@ -178,6 +179,7 @@ TEST(Renumbering, ChangesNothingAUserSees) {
     for (Variant& v : variants) {
         const Scene& s = v.scene;
         Solver never(s, 2, 0), always(s, 2, 1);
+        const std::span<const double> held = always.positions(); // one array for the world's life
         const std::int64_t frames = std::min<std::int64_t>(s.steps() / s.substeps, 120);
         for (std::int64_t f = 0; f < frames; ++f) {
             for (int k = 0; k < s.substeps; ++k) never.step(), always.step();
@@ -190,6 +192,7 @@ TEST(Renumbering, ChangesNothingAUserSees) {
             ASSERT_EQ(a.max_overlap, b.max_overlap) << v.name;
             ASSERT_EQ(a.mean_overlap, b.mean_overlap) << v.name;
             ASSERT_EQ(never.state_hash(), always.state_hash()) << v.name << ", frame " << f;
+            ASSERT_EQ(always.positions().data(), held.data()) << v.name << ", frame " << f;
         }
         EXPECT_EQ(never.renumbers(), 0u) << v.name;
         EXPECT_GT(always.renumbers(), 10u) << v.name; // it did renumber, many times

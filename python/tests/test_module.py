@@ -134,6 +134,12 @@ def test_views_and_copies(scene_path):
     v = world.velocities
     v[0, 1] = 123.0
     assert world.velocities[0, 1] != 123.0
+    # A pile, whose solver reorders its own arrays as it goes: the view still follows the world.
+    pile = vb.World(vb.load_scene(scene_path("pile_400.toml")))
+    x = pile.positions
+    start = np.array(x)
+    pile.step(600)
+    assert np.array_equal(x, pile.positions) and not np.array_equal(x, start)
 
 
 # A world made in code, without TOML, through WorldDef: a ball falls g t²/2 (velocity Verlet is

@@ -80,6 +80,12 @@ Solver::Solver(const WorldDef& def, unsigned threads, std::uint64_t renumber_sor
         }
         if (collisions_->response == ContactResponse::velocity) separate_initial_overlaps();
     }
+    // A renumbering solver keeps the positions by id as well, written by every step's
+    // write-back, so that positions() is one array for the world's life that follows it as it
+    // steps (the Python module hands out views of it), whatever the slots are.
+    mirror_ =
+        renumber_sorts_ > 0 && collisions_ && collisions_->circles && collisions_->broad_phase == BroadPhase::grid;
+    if (mirror_) x_by_id_ = state_.x;
 }
 
 // Circles placed overlapping are pushed apart before the first step, as positions only: they
@@ -311,6 +317,7 @@ void Solver::solve_contact_velocities() {
 
 void Solver::scatter_with_velocities() {
     std::vector<double>* kept = kept_velocity();
+    double* const mirror = mirror_ ? x_by_id_.data() : nullptr; // positions by id, kept (see the constructor)
     std::atomic<bool> runaway{false};
     parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
         bool any = false; // check_finite's test, on every centre as it is written
@@ -321,6 +328,7 @@ void Solver::scatter_with_velocities() {
             const Motion& v = motion_[k];
             state_.x[2 * i] = b.x;
             state_.x[2 * i + 1] = b.y;
+            if (mirror) mirror[2 * bodies_.id[k]] = b.x, mirror[2 * bodies_.id[k] + 1] = b.y;
             if (!kept) { // the velocity the next step uses is (x − x_prev)/h
                 state_.x_prev[2 * i] = b.x - h_ * v.vx;
                 state_.x_prev[2 * i + 1] = b.y - h_ * v.vy;
@@ -369,6 +377,7 @@ void Solver::scatter() {
     // Positions moved by relaxation carry their velocity change with them: implicitly for the
     // Verlet family (x - x_prev), explicitly (v += Δx/h) for methods that keep v.
     std::vector<double>* v = kept_velocity();
+    double* const mirror = mirror_ ? x_by_id_.data() : nullptr; // positions by id, kept (see the constructor)
     parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
             const std::size_t i = slot_[k];
@@ -379,6 +388,7 @@ void Solver::scatter() {
             }
             state_.x[2 * i] = b.x;
             state_.x[2 * i + 1] = b.y;
+            if (mirror) mirror[2 * bodies_.id[k]] = b.x, mirror[2 * bodies_.id[k] + 1] = b.y;
         }
     });
     state_.positions_changed();
@@ -465,11 +475,7 @@ std::span<const double> Solver::by_id(std::span<const double> slots, std::vector
     return out;
 }
 
-std::span<const double> Solver::positions() const {
-    if (id_of_slot_.empty()) return state_.x;
-    if (positions_at_ != state_.step) positions_at_ = state_.step, by_id(state_.x, x_by_id_);
-    return x_by_id_;
-}
+std::span<const double> Solver::positions() const { return mirror_ ? x_by_id_ : state_.x; }
 
 std::span<const double> Solver::velocities() {
     const std::span<const double> v = velocities_in_slots();

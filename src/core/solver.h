@@ -126,8 +126,10 @@ private:
         std::vector<double> mass, inv_mass, radius;
         std::vector<std::uint8_t> fixed;
     } by_id_;
-    mutable std::vector<double> x_by_id_, v_by_id_; // positions() and velocities() by id, at step
-    mutable std::int64_t positions_at_ = -1, velocities_at_ = -1;
+    bool mirror_ = false;         // x_by_id_ is kept: positions() by id for the world's life
+    std::vector<double> x_by_id_; // written by each write-back (see the constructor)
+    std::vector<double> v_by_id_; // velocities() by id, at step velocities_at_
+    std::int64_t velocities_at_ = -1;
     std::vector<double> share_weight_;    // relaxation: 1 or 1/m, 0 for static circles
     std::vector<std::uint8_t> chunk_bad_; // check_finite: one flag a thread
     bool finite_checked_ = false;         // this step's write-back found every centre finite
