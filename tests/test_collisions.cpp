@@ -204,6 +204,20 @@ TEST(Renumbering, ChangesNothingAUserSees) {
     }
 }
 
+// By default a solver renumbers from kRenumberCircles circles on, and not below.
+TEST(Renumbering, OnByDefaultFromTheThreshold) {
+    Solver small(shipped("pile_400.toml"), 1);
+    for (int k = 0; k < 200; ++k) small.step();
+    EXPECT_EQ(small.renumbers(), 0u);
+    const Scene big = shipped("pile_100k.toml");
+    ASSERT_GE(big.particles.size(), kRenumberCircles);
+    Solver solver(big, 2);
+    // Its circles change cell once they have fallen about a cell (half a second), and then at
+    // nearly every step.
+    for (int k = 0; k < 600 && solver.renumbers() == 0; ++k) solver.step();
+    EXPECT_GE(solver.renumbers(), 1u);
+}
+
 // hard_coincident.toml: two coincident circles end exactly touching after the first step.
 TEST(HardCases, CoincidentCentres) {
     const Scene s = shipped("hard_coincident.toml");

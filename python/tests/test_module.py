@@ -134,8 +134,9 @@ def test_views_and_copies(scene_path):
     v = world.velocities
     v[0, 1] = 123.0
     assert world.velocities[0, 1] != 123.0
-    # A pile, whose solver reorders its own arrays as it goes: the view still follows the world.
-    pile = vb.World(vb.load_scene(scene_path("pile_400.toml")))
+    # A pile large enough for the solver to reorder its own arrays as it goes (every 64 sorts,
+    # from 50,000 circles on): the view still follows the world.
+    pile = vb.World(vb.load_scene(scene_path("pile_100k.toml")), threads=2)
     x = pile.positions
     start = np.array(x)
     pile.step(600)

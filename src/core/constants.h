@@ -67,6 +67,12 @@ inline constexpr std::size_t kSortSplitCircles = 50000;
 /// sorts as every 400; at 64, 0.965x the time of never on 1 thread (docs/performance.md).
 inline constexpr std::uint64_t kRenumberSorts = 64;
 
+/// Renumbering is on from this many circles (Solver::renumber): below, the state fits in the
+/// L2 cache, and the renumberings and the kept positions by id cost more than in-order copies
+/// save (pile_20k, 2 threads: 1.148x against 1.111x the time of the positions-only baseline
+/// with it, 6 alternating runs).
+inline constexpr std::size_t kRenumberCircles = 50000;
+
 /// A coordinate past this magnitude stops the run as "runaway" (RunError, exit 3), like a NaN:
 /// squared in the kinetic energy and the contact tests it would overflow to infinity long
 /// before it became a NaN, and no scene's window is within 100 orders of magnitude of it.

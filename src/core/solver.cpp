@@ -27,9 +27,10 @@ void Solver::parallel_chunks(std::size_t n, Fn&& fn) {
     pool_->run(tasks, [&](std::size_t t) { with_kernels([&] { fn(t * n / tasks, (t + 1) * n / tasks); }); });
 }
 
-Solver::Solver(const WorldDef& def, unsigned threads, std::uint64_t renumber_sorts)
-    : renumber_sorts_(renumber_sorts), settings_(def.integrator), h_(def.h), forces_(def.forces),
-      state_(2 * def.particles.size()), collisions_(def.collisions), width_(def.width), height_(def.height),
+Solver::Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_t> renumber_sorts)
+    : renumber_sorts_(renumber_sorts.value_or(def.particles.size() >= kRenumberCircles ? kRenumberSorts : 0)),
+      settings_(def.integrator), h_(def.h), forces_(def.forces), state_(2 * def.particles.size()),
+      collisions_(def.collisions), width_(def.width), height_(def.height),
       pool_(std::make_unique<ThreadPool>(std::max(1u, threads))) {
     settings_.velocity_forces = settings_.velocity_forces || forces_.needs_velocity();
     constant_forces_ = forces_.constant();

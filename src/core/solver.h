@@ -28,9 +28,10 @@ namespace vbx {
 class Solver {
 public:
     /// `def` already checked (check_world_def). `threads`: workers for the parallel stages.
-    /// `renumber_sorts`: grid sorts between renumberings (renumber()), 0 for none; the results
-    /// are the same bits whatever it is.
-    Solver(const WorldDef& def, unsigned threads, std::uint64_t renumber_sorts = kRenumberSorts);
+    /// `renumber_sorts`: grid sorts between renumberings (renumber()), 0 for none; by default
+    /// kRenumberSorts from kRenumberCircles circles on, else none. The results are the same
+    /// bits whatever it is.
+    Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_t> renumber_sorts = std::nullopt);
     ~Solver();
 
     /// One step h: integrate the declared forces, relax overlaps and clamp to the window (when
