@@ -169,7 +169,7 @@ void UniformGrid::renumber() {
     const std::size_t n = order_.size();
     auto move = [&](auto& v) {
         if (v.size() != n) return;
-        auto moved = v;
+        std::remove_reference_t<decltype(v)> moved(n);
         for (std::size_t k = 0; k < n; ++k) moved[k] = v[order_[k]];
         v.swap(moved);
     };

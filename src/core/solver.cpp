@@ -38,7 +38,6 @@ Solver::Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_
     mass_.reserve(n);
     inv_mass_.reserve(n);
     radius_.reserve(n);
-    group_.reserve(n);
     fixed_.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
         const ParticleDef& p = def.particles[i];
@@ -49,7 +48,6 @@ Solver::Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_
         mass_.push_back(p.mass);
         inv_mass_.push_back(p.fixed ? 0.0 : 1.0 / p.mass); // static circles: infinite mass
         radius_.push_back(p.radius);
-        group_.push_back(p.group);
         fixed_.push_back(p.fixed ? 1 : 0);
         max_diameter_ = std::max(max_diameter_, 2.0 * p.radius);
     }
@@ -440,7 +438,7 @@ void Solver::renumber() {
     }
     auto move = [&](auto& v, std::size_t width) {
         if (v.size() != width * n) return; // not in use (the kept velocity of another method, material)
-        auto moved = v;
+        std::remove_reference_t<decltype(v)> moved(v.size());
         parallel_chunks(n, [&](std::size_t begin, std::size_t end) {
             for (std::size_t k = begin; k < end; ++k)
                 for (std::size_t c = 0; c < width; ++c) moved[width * k + c] = v[width * order[k] + c];
@@ -450,7 +448,7 @@ void Solver::renumber() {
     move(id_of_slot_, 1);
     slot_of_id_.resize(n);
     for (std::size_t k = 0; k < n; ++k) slot_of_id_[id_of_slot_[k]] = static_cast<std::uint32_t>(k);
-    move(mass_, 1), move(inv_mass_, 1), move(radius_, 1), move(group_, 1), move(fixed_, 1);
+    move(mass_, 1), move(inv_mass_, 1), move(radius_, 1), move(fixed_, 1);
     move(share_weight_, 1), move(material_, 1);
     move(state_.x, 2), move(state_.v, 2), move(state_.x_prev, 2), move(state_.v_prev, 2), move(state_.a, 2);
     move(constant_a_, 2);

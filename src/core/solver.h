@@ -117,7 +117,6 @@ private:
     // By slot. The slot of the body in grid place k is slot_[k]; its id is id_of_slot_[slot],
     // or the slot itself while id_of_slot_ is empty (before the first renumber()).
     std::vector<double> mass_, inv_mass_, radius_;
-    std::vector<std::uint32_t> group_;
     std::vector<std::uint8_t> fixed_;
     std::vector<std::uint32_t> id_of_slot_, slot_of_id_, slot_;
     std::uint64_t renumbered_at_ = 0; // grid_.sorts() at the last renumber()
