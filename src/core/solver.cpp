@@ -79,12 +79,12 @@ Solver::Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_
         }
         if (collisions_->response == ContactResponse::velocity) separate_initial_overlaps();
     }
-    // A renumbering solver keeps the positions by id as well, written by every step's
-    // write-back, so that positions() is one array for the world's life that follows it as it
-    // steps (the Python module hands out views of it), whatever the slots are.
-    mirror_ =
-        renumber_sorts_ > 0 && collisions_ && collisions_->circles && collisions_->broad_phase == BroadPhase::grid;
-    if (mirror_) x_by_id_ = state_.x;
+    // Only a world whose collision stage uses the grid renumbers. Such a solver keeps the
+    // positions by id as well, written by every step's write-back, so that positions() is one
+    // array for the world's life that follows it as it steps (the Python module hands out
+    // views of it), whatever the slots are.
+    if (!(collisions_ && collisions_->circles && collisions_->broad_phase == BroadPhase::grid)) renumber_sorts_ = 0;
+    if (keeps_positions_by_id()) x_by_id_ = state_.x;
 }
 
 // Circles placed overlapping are pushed apart before the first step, as positions only: they
@@ -316,7 +316,8 @@ void Solver::solve_contact_velocities() {
 
 void Solver::scatter_with_velocities() {
     std::vector<double>* kept = kept_velocity();
-    double* const mirror = mirror_ ? x_by_id_.data() : nullptr; // positions by id, kept (see the constructor)
+    double* const mirror =
+        keeps_positions_by_id() ? x_by_id_.data() : nullptr; // positions by id, kept (see the constructor)
     std::atomic<bool> runaway{false};
     parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
         bool any = false; // check_finite's test, on every centre as it is written
@@ -376,7 +377,8 @@ void Solver::scatter() {
     // Positions moved by relaxation carry their velocity change with them: implicitly for the
     // Verlet family (x - x_prev), explicitly (v += Δx/h) for methods that keep v.
     std::vector<double>* v = kept_velocity();
-    double* const mirror = mirror_ ? x_by_id_.data() : nullptr; // positions by id, kept (see the constructor)
+    double* const mirror =
+        keeps_positions_by_id() ? x_by_id_.data() : nullptr; // positions by id, kept (see the constructor)
     parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
             const std::size_t i = slot_[k];
@@ -474,7 +476,7 @@ std::span<const double> Solver::by_id(std::span<const double> slots, std::vector
     return out;
 }
 
-std::span<const double> Solver::positions() const { return mirror_ ? x_by_id_ : state_.x; }
+std::span<const double> Solver::positions() const { return keeps_positions_by_id() ? x_by_id_ : state_.x; }
 
 std::span<const double> Solver::velocities() {
     const std::span<const double> v = velocities_in_slots();

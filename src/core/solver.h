@@ -70,7 +70,8 @@ public:
     std::span<const double> constant_acceleration();
 
 private:
-    std::uint64_t renumber_sorts_;
+    std::uint64_t renumber_sorts_;                                     // 0 unless the collision stage uses the grid
+    bool keeps_positions_by_id() const { return renumber_sorts_ > 0; } // in x_by_id_, for the world's life
     /// What the forces read of the particles: by slot, or by id.
     struct ForceParticles {
         const ForceSet& forces;
@@ -126,7 +127,6 @@ private:
         std::vector<double> mass, inv_mass, radius;
         std::vector<std::uint8_t> fixed;
     } by_id_;
-    bool mirror_ = false;         // x_by_id_ is kept: positions() by id for the world's life
     std::vector<double> x_by_id_; // written by each write-back (see the constructor)
     std::vector<double> v_by_id_; // velocities() by id, at step velocities_at_
     std::int64_t velocities_at_ = -1;
