@@ -204,6 +204,45 @@ TEST(Renumbering, ChangesNothingAUserSees) {
     }
 }
 
+// Each stage splits its work between the threads by how fast each ran its last part
+// (ThreadPool::run_parts), so the split changes from run to run. It must change no bit: a
+// solver on 1 thread against solvers whose every stage is split far from even, the shares
+// changed at every frame (a thread with none, one with nearly all), at every frame for 90
+// frames. pile_20k (20,000 circles, so every per-circle stage and the walls split in two as
+// well as the rows and the contacts) on 2 threads; pile_400 with every per-circle input
+// (only the rows and contacts split below 2 × kChunkGrain circles) and galton on 3.
+TEST(Splitting, AnySplitOfTheStagesGivesTheSameBits) {
+    Scene every = shipped("pile_400.toml");
+    for (std::size_t i = 0; i < every.particles.size(); ++i) {
+        ParticleDef& p = every.particles[i];
+        p.mass = 1.0 + static_cast<double>(i % 5);
+        if (i % 3 == 0) p.restitution = 0.5, p.friction = 0.3;
+        if (i >= 300 && i < 306) p.fixed = true;
+    }
+    struct Variant {
+        std::string name;
+        Scene scene;
+        std::vector<std::vector<double>> shares;
+    };
+    const std::vector<Variant> variants{
+        {"pile_20k", shipped("pile_20k.toml"), {{0.1, 0.9}, {1.0, 0.0}, {0.7, 0.3}, {0.0, 1.0}}},
+        {"pile_400, every input", every, {{0.0, 0.3, 0.7}, {0.6, 0.0, 0.4}, {0.1, 0.1, 0.8}, {0.5, 0.5, 0.0}}},
+        {"galton", shipped("galton.toml"), {{0.2, 0.2, 0.6}, {0.0, 0.0, 1.0}, {1.0, 0.0, 0.0}}},
+    };
+    for (const Variant& v : variants) {
+        const Scene& s = v.scene;
+        Solver one(s, 1), split(s, static_cast<unsigned>(v.shares[0].size()));
+        const std::int64_t frames = std::min<std::int64_t>(s.steps() / s.substeps, 90);
+        for (std::int64_t f = 0; f < frames; ++f) {
+            split.pool().fix_shares(v.shares[static_cast<std::size_t>(f) % v.shares.size()]);
+            for (int k = 0; k < s.substeps; ++k) one.step(), split.step();
+            ASSERT_TRUE(std::ranges::equal(one.positions(), split.positions())) << v.name << ", frame " << f;
+            ASSERT_EQ(one.state_hash(), split.state_hash()) << v.name << ", frame " << f;
+        }
+        EXPECT_GT(one.overlap_stats().contacts, 100u) << v.name; // the contact stages had work
+    }
+}
+
 // By default a solver renumbers from kRenumberCircles circles on, and not below.
 TEST(Renumbering, OnByDefaultFromTheThreshold) {
     Solver small(shipped("pile_400.toml"), 1);

@@ -270,7 +270,8 @@ TEST(Grid, CellsPartitionParticles) {
 }
 
 // The counting sort splits the cells among the pool's tasks once a build has kSortSplitCircles
-// circles (and 2 × kChunkGrain) or more. 60,000 circles (up to 7 tasks), binned on 1, 2, 3 and 8 threads, with kept
+// circles (and 2 × kChunkGrain) or more. 60,000 circles (up to 7 tasks), binned on 1, 2, 3 and 8 threads (and on 2
+// and 3 with the cells split far from even between them, ThreadPool::fix_shares), with kept
 // cells, then moved and binned again four times (the later sorts split by the last sort's
 // cell starts, the first by equal numbers of cells): every thread count gives the same order
 // and cell starts, and the first build is the oracle's, ids stably sorted by the cell their
@@ -279,8 +280,12 @@ TEST(Grid, SortIsTheSameOnAnyThreadCountAndSortsByCellThenId) {
     const std::size_t n = 60000;
     static_assert(kChunkGrain * 7 <= 60000 && kSortSplitCircles <= 60000);
     std::vector<std::vector<std::uint32_t>> orders, starts;
-    for (unsigned threads : {1u, 2u, 3u, 8u}) {
+    // The threads' shares as they learn, and then fixed far from even, one thread with none.
+    const std::vector<std::vector<double>> shares{{}, {}, {}, {}, {0.1, 0.9}, {1.0, 0.0}, {0.0, 0.3, 0.7}};
+    for (std::size_t run = 0; run < shares.size(); ++run) {
+        const unsigned threads = run < 4 ? std::vector<unsigned>{1, 2, 3, 8}[run] : static_cast<unsigned>(shares[run].size());
         ThreadPool pool(threads);
+        pool.fix_shares(shares[run]);
         const RelaxBodies b = random_bodies(n, 23, 150.0, 0.2, 0.5);
         std::vector<double> xy;
         for (const Body& c : b.body) xy.push_back(c.x), xy.push_back(c.y);

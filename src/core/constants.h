@@ -54,6 +54,16 @@ inline constexpr double kInitialSeparationSettled = 64.0 * std::numeric_limits<d
 /// faster below this). Chunking never changes results (every index is handled by one task).
 inline constexpr std::size_t kChunkGrain = 8192;
 
+/// How a stage's parts follow the threads' speeds (ThreadPool::run_parts): each run moves a
+/// thread's share this fraction of the way to its speed's fraction, so that one slow run (the
+/// thread descheduled) moves it by a quarter and a lasting difference is followed within
+/// about ten runs (a stage runs several times a step). No thread's share falls below this
+/// fraction of an even one, so every thread is still timed, and parts of fewer units than
+/// kSplitMinUnits are not timed at all (a clock read costs about what 256 circles do).
+inline constexpr double kSplitLearningRate = 0.25;
+inline constexpr double kSplitMinShare = 0.25;
+inline constexpr std::size_t kSplitMinUnits = 256;
+
 /// The grid's counting sort is split among the pool's tasks from this many circles on (each
 /// task reads every circle's cell and sorts its own range of cells). Measured by stage on 2
 /// threads, whole runs: pile_100k's sorts took 905 ms split against 1224 ms on one task, but

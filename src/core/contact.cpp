@@ -239,13 +239,18 @@ bool circle_walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p
 // a wall (b.touching_wall) can meet one, and only they are visited: the same result, bit for bit.
 template <bool kMaterial, bool kFriction = kMaterial>
 void walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, ThreadPool& pool) {
-    if constexpr (!kMaterial) {
-        with_kernels(
-            [&] { for_each_touching_wall(b, [&](std::size_t k) { circle_walls<false, false>(b, m, p, k); }); });
-        return;
-    }
     const std::size_t n = b.size();
     const std::size_t tasks = std::min<std::size_t>(std::max<std::size_t>(1, n / kChunkGrain), pool.threads());
+    if constexpr (!kMaterial) {
+        static const char site = 0;
+        pool.run_split(&site, n / 8, tasks, [&](std::size_t t, std::size_t begin, std::size_t end) {
+            with_kernels([&] { // in words of eight flags; the last part takes the rest
+                for_each_touching_wall(b, 8 * begin, t + 1 == tasks ? n : 8 * end,
+                                       [&](std::size_t k) { circle_walls<false, false>(b, m, p, k); });
+            });
+        });
+        return;
+    }
     pool.run(tasks, [&](std::size_t t) {
         with_kernels([&] {
             const std::size_t end = (t + 1) * n / tasks; // held: the flag's byte store may alias n
@@ -351,7 +356,7 @@ void settle_bounces(const RelaxBodies& b, std::vector<Motion>& m, const ContactP
 // apart, a coin flip that would sit on the chain of contacts), then solved; with material a
 // pair apart now may still have bounced, and each is looked at in turn.
 template <bool kMaterial>
-void listed_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, const std::vector<BodyPair>& list,
+void listed_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::span<const BodyPair> list,
                   std::vector<BodyPair>* bounced, std::vector<ContactRow>* rows) {
     if constexpr (kMaterial) {
         for (const BodyPair& q : list) contact_pair<true>(b, m, p, q.i, q.j, bounced, rows);
@@ -368,6 +373,43 @@ void listed_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p
         }
         for (std::size_t k = 0; k < n; ++k) contact_pair<false>(b, m, p, touching[k].i, touching[k].j, nullptr, rows);
     }
+}
+
+// A run of one list's pairs, [begin, end).
+struct Segment {
+    std::size_t list, begin, end;
+};
+struct Segments {
+    std::vector<Segment> segment;
+    std::size_t pairs = 0;
+};
+
+// The listed pairs of one parity cut into one part a thread at row ends, by `site`'s split.
+std::vector<Segments> split_lists(const std::vector<std::vector<BodyPair>>& lists,
+                                  const std::vector<std::vector<std::uint32_t>>& row_ends, ThreadPool& pool,
+                                  const void* site) {
+    std::size_t total = 0;
+    for (const auto& l : lists) total += l.size();
+    const std::vector<std::size_t> targets = pool.split(site, total);
+    const std::size_t parts = targets.size() - 1;
+    std::vector<Segments> out(parts);
+    std::size_t k = 0, seen = 0; // pairs before the current row, over all lists
+    for (std::size_t t = 0; t < lists.size(); ++t) {
+        std::uint32_t begin = 0;
+        for (const std::uint32_t end : row_ends[t]) {
+            const std::size_t row = end - begin;
+            while (k + 1 < parts && seen + row / 2 >= targets[k + 1]) ++k;
+            std::vector<Segment>& segs = out[k].segment;
+            if (!segs.empty() && segs.back().list == t && segs.back().end == begin)
+                segs.back().end = end;
+            else if (row > 0)
+                segs.push_back({t, begin, end});
+            out[k].pairs += row;
+            seen += row;
+            begin = end;
+        }
+    }
+    return out;
 }
 
 template <bool kMaterial>
@@ -392,24 +434,31 @@ void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std:
         if constexpr (kMaterial) bounces[t] = std::move(bounced);
         if (again) scratch.rows[parity][t] = std::move(rows);
     };
+    static const char sites[2] = {};
     for (int parity = 0; parity < 2; ++parity) {
         if (listed) { // the pairs the position pass listed, in its order
             const std::vector<std::vector<BodyPair>>& lists = listed->parity[parity];
+            const std::vector<Segments> parts = split_lists(lists, listed->row_ends[parity], pool, &sites[parity]);
             if constexpr (kMaterial)
-                if (bounces.size() < lists.size()) bounces.resize(lists.size());
-            if (again) scratch.rows[parity].resize(lists.size());
-            pool.run(lists.size(), [&](std::size_t t) {
-                with_lists(parity, t, [&](std::vector<BodyPair>* bounced, std::vector<ContactRow>* rows) {
-                    listed_pairs<kMaterial>(b, m, p, lists[t], bounced, rows);
+                if (bounces.size() < parts.size()) bounces.resize(parts.size());
+            if (again) scratch.rows[parity].resize(parts.size());
+            std::vector<std::size_t> sizes(parts.size());
+            for (std::size_t k = 0; k < parts.size(); ++k) sizes[k] = parts[k].pairs;
+            pool.run_parts(&sites[parity], sizes, [&](std::size_t k) {
+                with_lists(parity, k, [&](std::vector<BodyPair>* bounced, std::vector<ContactRow>* rows) {
+                    for (const Segment& s : parts[k].segment)
+                        listed_pairs<kMaterial>(b, m, p, std::span(lists[s.list]).subspan(s.begin, s.end - s.begin),
+                                                bounced, rows);
                 });
             });
             continue;
         }
-        const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
+        std::vector<std::size_t> sizes;
+        const std::vector<int> blocks = row_blocks(g, parity, 2, pool, &sites[parity], &sizes);
         if constexpr (kMaterial)
             if (bounces.size() < blocks.size() / 2) bounces.resize(blocks.size() / 2);
         if (again) scratch.rows[parity].resize(blocks.size() / 2);
-        pool.run(blocks.size() / 2, [&](std::size_t t) {
+        pool.run_parts(&sites[parity], sizes, [&](std::size_t t) {
             with_lists(parity, t, [&](std::vector<BodyPair>* bounced, std::vector<ContactRow>* rows) {
                 for (int y = blocks[2 * t]; y < blocks[2 * t + 1]; y += 2)
                     pairs_in_row<kMaterial>(g, b, m, p, y, bounced, rows);
@@ -423,7 +472,9 @@ void pass(const UniformGrid& g, const ContactLists* listed, RelaxBodies& b, std:
     for (int sweep = 1; sweep < p.sweeps; ++sweep) {
         for (int parity = 0; parity < 2; ++parity) {
             const std::vector<std::vector<ContactRow>>& rows = scratch.rows[parity];
-            pool.run(rows.size(), [&](std::size_t t) { with_kernels([&] { solve_rows(b, m, rows[t]); }); });
+            std::vector<std::size_t> sizes(rows.size());
+            for (std::size_t t = 0; t < rows.size(); ++t) sizes[t] = rows[t].size();
+            pool.run_parts(nullptr, sizes, [&](std::size_t t) { with_kernels([&] { solve_rows(b, m, rows[t]); }); });
         }
         if (b.walls) walls<kMaterial, false>(b, m, p, pool);
     }

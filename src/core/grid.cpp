@@ -14,16 +14,20 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     const std::size_t n = xy.size() / 2;
     const std::size_t tasks =
         pool ? std::min<std::size_t>(pool->threads(), std::max<std::size_t>(1, n / kChunkGrain)) : 1;
-    auto run = [&](auto&& fn) {
+    // fn(task, begin, end) over [0, n), split by what `site` learnt of the threads' speeds.
+    auto run = [&](const void* site, auto&& fn) {
         if (tasks > 1)
-            pool->run(tasks, [&](std::size_t t) { with_kernels([&] { fn(t, t * n / tasks, (t + 1) * n / tasks); }); });
+            pool->run_split(site, n, tasks, [&](std::size_t t, std::size_t begin, std::size_t end) {
+                with_kernels([&] { fn(t, begin, end); });
+            });
         else
             with_kernels([&] { fn(std::size_t{0}, std::size_t{0}, n); });
     };
+    static const char box_site = 0, bin_site = 0, sort_site = 0;
 
     // Bounding box of the centres (min and max are exact, so any split gives the same box).
     std::vector<double> box(4 * tasks);
-    run([&](std::size_t t, std::size_t begin, std::size_t end) {
+    run(&box_site, [&](std::size_t t, std::size_t begin, std::size_t end) {
         double lx = 1e300, ly = 1e300, hx = -1e300, hy = -1e300;
         for (std::size_t i = begin; i < end; ++i) {
             const double x = xy[2 * i], y = xy[2 * i + 1];
@@ -81,7 +85,7 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
         fx = fx < max_x ? fx : max_x;
         fy = fy < max_y ? fy : max_y;
     };
-    run([&, nx, ny, last_x, last_y, cell_of](std::size_t t, std::size_t begin, std::size_t end) {
+    run(&bin_site, [&, nx, ny, last_x, last_y, cell_of](std::size_t t, std::size_t begin, std::size_t end) {
         if (keep) { // the last cell while within the margin of it (and in the grid)
             int changed = 0;
             for (std::size_t i = begin; i < end; ++i) {
@@ -125,11 +129,14 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
     const std::size_t sort_tasks = n >= kSortSplitCircles ? tasks : 1;
     std::vector<std::uint32_t> bound(sort_tasks + 1, static_cast<std::uint32_t>(cells));
     const bool balanced = start_.size() == cells + 1 && order_.size() == n;
+    // With one task a thread the ranges follow the threads' speeds at this stage (run_parts).
+    const bool by_speed = sort_tasks > 1 && sort_tasks == pool->threads();
+    const std::vector<std::size_t> split = by_speed ? pool->split(&sort_site, n) : std::vector<std::size_t>{};
+    const auto circles_below = [&](std::size_t t) { return by_speed ? split[t] : t * n / sort_tasks; };
     for (std::size_t t = 0; t < sort_tasks; ++t)
-        bound[t] = balanced
-                       ? static_cast<std::uint32_t>(
-                             std::lower_bound(start_.begin(), start_.end() - 1, t * n / sort_tasks) - start_.begin())
-                       : static_cast<std::uint32_t>(t * cells / sort_tasks);
+        bound[t] = balanced ? static_cast<std::uint32_t>(
+                                  std::lower_bound(start_.begin(), start_.end() - 1, circles_below(t)) - start_.begin())
+                            : static_cast<std::uint32_t>(t * cells / sort_tasks);
     start_.resize(cells + 1);
     order_.resize(n);
     std::uint32_t* __restrict const start = start_.data();
@@ -158,9 +165,12 @@ void UniformGrid::build(std::span<const double> xy, double min_cell, ThreadPool*
             if (mine(c)) order[--start[c]] = i;
         }
     };
-    if (sort_tasks > 1)
-        pool->run(sort_tasks, [&](std::size_t t) { with_kernels([&] { sort_cells(t, std::false_type{}); }); });
-    else
+    if (sort_tasks > 1) {
+        std::vector<std::size_t> sizes(sort_tasks);
+        for (std::size_t t = 0; t < sort_tasks; ++t) sizes[t] = circles_below(t + 1) - circles_below(t);
+        pool->run_parts(balanced ? &sort_site : nullptr, sizes, // ranges of cells: nothing to learn
+                        [&](std::size_t t) { with_kernels([&] { sort_cells(t, std::false_type{}); }); });
+    } else
         with_kernels([&] { sort_cells(0, std::true_type{}); });
     start_[cells] = static_cast<std::uint32_t>(n);
 }
@@ -179,31 +189,31 @@ void UniformGrid::renumber() {
     for (std::size_t k = 0; k < n; ++k) order_[k] = static_cast<std::uint32_t>(k);
 }
 
-std::vector<int> row_blocks(const UniformGrid& g, int first, int step, const ThreadPool& pool) {
+std::vector<int> row_blocks(const UniformGrid& g, int first, int step, ThreadPool& pool, const void* site,
+                            std::vector<std::size_t>* sizes) {
     const auto start = g.cell_start();
     const int nx = g.nx();
-    std::vector<int> rows;
-    for (int y = first; y < g.ny(); y += step) rows.push_back(y);
+    auto count = [&](int y) {
+        return start[static_cast<std::size_t>(y + 1) * nx] - start[static_cast<std::size_t>(y) * nx];
+    };
     std::size_t total = 0;
-    for (int y : rows) total += start[static_cast<std::size_t>(y + 1) * nx] - start[static_cast<std::size_t>(y) * nx];
-    const std::size_t tasks = std::max<std::size_t>(1, std::min<std::size_t>(4 * pool.threads(), rows.size()));
-    std::vector<int> bounds{0}; // indices into rows
-    std::size_t seen = 0;
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-        const int y = rows[r];
-        seen += start[static_cast<std::size_t>(y + 1) * nx] - start[static_cast<std::size_t>(y) * nx];
-        if (seen * tasks >= total * bounds.size() && bounds.size() < tasks) bounds.push_back(static_cast<int>(r + 1));
-    }
-    if (bounds.back() != static_cast<int>(rows.size())) bounds.push_back(static_cast<int>(rows.size()));
-    // Turn row indices back into row numbers: bounds[t] … bounds[t+1] index `rows`.
+    for (int y = first; y < g.ny(); y += step) total += count(y);
+    const std::vector<std::size_t> targets = pool.split(site, total);
+    const std::size_t parts = targets.size() - 1;
     std::vector<int> out;
-    out.reserve(bounds.size() * 2);
-    for (std::size_t t = 0; t + 1 < bounds.size(); ++t) {
-        if (bounds[t] == bounds[t + 1]) continue;
-        out.push_back(rows[static_cast<std::size_t>(bounds[t])]);
-        out.push_back(rows[static_cast<std::size_t>(bounds[t + 1] - 1)] + 1);
+    out.reserve(2 * parts);
+    if (sizes) sizes->assign(parts, 0);
+    int y = first;
+    std::size_t seen = 0;
+    for (std::size_t k = 0; k < parts; ++k) {
+        const int y0 = y;
+        const std::size_t before = seen;
+        while (y < g.ny() && (k + 1 == parts || seen + count(y) / 2 < targets[k + 1])) seen += count(y), y += step;
+        out.push_back(y0);
+        out.push_back(y);
+        if (sizes) (*sizes)[k] = seen - before;
     }
-    return out; // pairs [begin, end) of row numbers, stepping by `step`
+    return out; // pairs [begin, end) of row numbers, stepping by `step`; one a thread, maybe empty
 }
 
 } // namespace vbx

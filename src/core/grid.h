@@ -56,9 +56,11 @@ private:
     std::uint64_t sorts_ = 0;
 };
 
-/// Rows first, first + step, … split into blocks holding about equal numbers of circles (piles
-/// fill few rows), about 4 per thread: pairs [begin, end) of row numbers, stepping by `step`.
-/// Which block a row lands in never changes a result: rows are independent within a stage.
-std::vector<int> row_blocks(const UniformGrid& g, int first, int step, const ThreadPool& pool);
+/// Rows first, first + step, … split into one block a thread by circles, as `site` learnt
+/// of the threads' speeds (ThreadPool::split; piles fill few rows): pairs [begin, end) of row
+/// numbers, stepping by `step`, maybe empty, and each block's circles in `sizes`. Which block a
+/// row lands in never changes a result: rows are independent within a stage.
+std::vector<int> row_blocks(const UniformGrid& g, int first, int step, ThreadPool& pool, const void* site = nullptr,
+                            std::vector<std::size_t>* sizes = nullptr);
 
 } // namespace vbx

@@ -170,7 +170,7 @@ double wall_impulses(const RelaxBodies& b, std::vector<Motion>& m, const Contact
     if (warm) {
         next.wall_ids.clear();
         bodies.clear();
-        for_each_touching_wall(b, [&](std::size_t k) {
+        for_each_touching_wall(b, 0, b.size(), [&](std::size_t k) {
             next.wall_ids.push_back(b.id[k]);
             bodies.push_back(static_cast<std::uint32_t>(k));
         });

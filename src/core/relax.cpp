@@ -303,16 +303,18 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
     if (b.walls) b.touching_wall.resize(b.size());
     auto rows = [&](int parity, int y0, int y1, auto&& row) {
         const bool clamp = b.walls && parity == 1;
-        if (clamp && y0 == 1) clamp_rows(g, b, 0, 1);
+        if (clamp && y0 == 1 && y0 < y1) clamp_rows(g, b, 0, 1);
         for (int y = y0; y < y1; y += 2) {
             row(y);
             if (clamp) clamp_rows(g, b, y, y + 2);
         }
     };
     for (int parity = 0; parity < 2; ++parity) {
-        const std::vector<int> blocks = row_blocks(g, parity, 2, pool);
+        static const char sites[2] = {};
+        std::vector<std::size_t> sizes;
+        const std::vector<int> blocks = row_blocks(g, parity, 2, pool, &sites[parity], &sizes);
         if (!listed) {
-            pool.run(blocks.size() / 2, [&](std::size_t t) {
+            pool.run_parts(&sites[parity], sizes, [&](std::size_t t) {
                 with_kernels([&] {
                     rows(parity, blocks[2 * t], blocks[2 * t + 1],
                          [&](int y) { gauss_seidel_row<false>(g, b, y, nullptr, nullptr); });
@@ -321,20 +323,27 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
             continue;
         }
         std::vector<std::vector<BodyPair>>& lists = listed->parity[parity];
+        std::vector<std::vector<std::uint32_t>>& row_ends = listed->row_ends[parity];
         lists.resize(blocks.size() / 2);
-        pool.run(blocks.size() / 2, [&](std::size_t t) {
+        row_ends.resize(blocks.size() / 2);
+        pool.run_parts(&sites[parity], sizes, [&](std::size_t t) {
             // Filled on this thread's stack and moved back: the lists' own records share cache
             // lines between tasks, and writing to each would bounce them between cores
             // (pile_5k, 2 threads: 1.09x the time of the grid's walk that way, 0.98x this way).
             std::vector<BodyPair> list = std::move(lists[t]);
             list.resize(list.capacity()); // a buffer again (see gauss_seidel_row)
+            std::vector<std::uint32_t> ends = std::move(row_ends[t]);
+            ends.clear();
             std::size_t count = 0;
             with_kernels([&] {
-                rows(parity, blocks[2 * t], blocks[2 * t + 1],
-                     [&](int y) { gauss_seidel_row<true>(g, b, y, &list, &count); });
+                rows(parity, blocks[2 * t], blocks[2 * t + 1], [&](int y) {
+                    gauss_seidel_row<true>(g, b, y, &list, &count);
+                    ends.push_back(static_cast<std::uint32_t>(count));
+                });
             });
             list.resize(count);
             lists[t] = std::move(list);
+            row_ends[t] = std::move(ends);
         });
     }
     if (b.walls && g.ny() == 1) clamp_rows(g, b, 0, 1); // one row: no odd row clamped it

@@ -37,6 +37,9 @@ struct BodyPair {
 /// per parity (even rows, then odd rows), one list per task of that stage.
 struct ContactLists {
     std::vector<std::vector<BodyPair>> parity[2];
+    // Each list's length after each of its rows, so that a later stage can split the pairs
+    // at rows of its own choosing (rows of one parity are independent; pairs of one row are not).
+    std::vector<std::vector<std::uint32_t>> row_ends[2];
 };
 
 /// Circles in grid order, with their particle ids (for the coincident-centre direction).
@@ -64,18 +67,18 @@ inline bool touches_wall(const Body& c, double width, double height, double tole
 /// Calls fn(k) for each circle b.touching_wall flags, in index order. Eight flags at a time: a
 /// word of zeros (nearly all of a pile's) is passed over at once.
 template <class Fn>
-void for_each_touching_wall(const RelaxBodies& b, Fn&& fn) {
-    const std::size_t n = b.size(), words = n / 8;
-    const std::uint8_t* flag = b.touching_wall.data();
+void for_each_touching_wall(const RelaxBodies& b, std::size_t begin, std::size_t end, Fn&& fn) {
+    const std::size_t words = (end - begin) / 8;
+    const std::uint8_t* flag = b.touching_wall.data() + begin;
     for (std::size_t w = 0; w < words; ++w) {
         std::uint64_t bits;
         std::memcpy(&bits, flag + 8 * w, 8);
         if (bits == 0) continue;
         for (std::size_t k = 8 * w; k < 8 * w + 8; ++k)
-            if (flag[k]) fn(k);
+            if (flag[k]) fn(begin + k);
     }
-    for (std::size_t k = 8 * words; k < n; ++k)
-        if (flag[k]) fn(k);
+    for (std::size_t k = 8 * words; k < end - begin; ++k)
+        if (flag[k]) fn(begin + k);
 }
 
 /// 1/w when it is exact, that is, when w is a power of two in the normal range (two circles of

@@ -19,12 +19,15 @@ namespace {
 inline bool is_runaway(double q) { return !(std::abs(q) < kRunawayCoordinate); }
 } // namespace
 
-// Split [0, n) into contiguous chunks for the pool; each index is handled by exactly one task,
-// so results do not depend on the count. Each chunk runs on the active kernels (kernels.h).
+// Split [0, n) into contiguous chunks for the pool, one a thread, sized by the threads' speeds
+// at this stage (ThreadPool::run_split); each index is handled by exactly one task, so results
+// depend neither on the count nor on the split. Each chunk runs on the active kernels (kernels.h).
 template <class Fn>
 void Solver::parallel_chunks(std::size_t n, Fn&& fn) {
     const std::size_t tasks = std::min<std::size_t>(pool_->threads(), std::max<std::size_t>(1, n / kChunkGrain));
-    pool_->run(tasks, [&](std::size_t t) { with_kernels([&] { fn(t * n / tasks, (t + 1) * n / tasks); }); });
+    static const char site = 0; // one a stage: each lambda type is its own instance
+    pool_->run_split(&site, n, tasks,
+                     [&](std::size_t, std::size_t begin, std::size_t end) { with_kernels([&] { fn(begin, end); }); });
 }
 
 Solver::Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_t> renumber_sorts)

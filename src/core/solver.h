@@ -57,6 +57,8 @@ public:
     /// Overlaps and contacts of the current state (none without collisions).
     OverlapStats overlap_stats();
     unsigned threads() const { return pool_->threads(); }
+    /// The solver's threads, for tests that fix how its stages are split (ThreadPool::fix_shares).
+    ThreadPool& pool() { return *pool_; }
     double potential_energy() const;
     /// FNV-1a over the raw bits of positions and velocities at the current time.
     std::string state_hash();

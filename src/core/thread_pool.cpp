@@ -1,6 +1,11 @@
 #include "thread_pool.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "constants.h"
 
 namespace vbx {
 
@@ -13,10 +18,19 @@ constexpr int kSpins = 20000;
 constexpr std::uint64_t kTaskMask = 0xffff;
 std::uint64_t tasks_of(std::uint64_t run) { return (run >> 16) & kTaskMask; }
 std::uint64_t next_of(std::uint64_t run) { return run & kTaskMask; }
+
+// Which pool's worker this thread is, and its index there (the caller of any pool is 0).
+thread_local const ThreadPool* tl_pool = nullptr;
+thread_local unsigned tl_index = 0;
 } // namespace
 
 ThreadPool::ThreadPool(unsigned threads) {
-    for (unsigned i = 1; i < threads; ++i) workers_.emplace_back([this] { work(); });
+    for (unsigned i = 1; i < threads; ++i)
+        workers_.emplace_back([this, i] {
+            tl_pool = this;
+            tl_index = i;
+            work();
+        });
 }
 
 ThreadPool::~ThreadPool() {
@@ -84,6 +98,92 @@ void ThreadPool::run(std::size_t tasks, const std::function<void(std::size_t)>& 
             run_batch(count, shifted);
         }
     }
+}
+
+std::vector<double>& ThreadPool::shares_of(const void* site) {
+    std::vector<double>& share = shares_[site];
+    if (share.size() != threads()) share.assign(threads(), 1.0 / threads());
+    return share;
+}
+
+void ThreadPool::fix_shares(std::vector<double> shares) {
+    if (!shares.empty() && shares.size() != threads()) throw std::invalid_argument("fix_shares: one share a thread");
+    fixed_shares_ = std::move(shares);
+}
+
+std::vector<std::size_t> ThreadPool::split(const void* site, std::size_t total) {
+    const std::vector<double>& share = fixed_shares_.empty() ? shares_of(site) : fixed_shares_;
+    const std::size_t t = threads();
+    std::vector<std::size_t> bounds(t + 1, 0);
+    double sum = 0.0;
+    for (std::size_t k = 1; k < t; ++k) {
+        sum += share[k - 1];
+        const auto at = static_cast<std::size_t>(std::llround(std::clamp(sum, 0.0, 1.0) * static_cast<double>(total)));
+        bounds[k] = std::clamp(at, bounds[k - 1], total);
+    }
+    bounds[t] = total;
+    return bounds;
+}
+
+void ThreadPool::run_parts(const void* site, std::span<const std::size_t> sizes,
+                           const std::function<void(std::size_t)>& part) {
+    const std::size_t t = threads();
+    if (t == 1 || t > 64 || sizes.size() != t) {
+        run(sizes.size(), part);
+        return;
+    }
+    claimed_.store(0, std::memory_order_relaxed);
+    part_time_.assign(t, 0.0);
+    part_own_.assign(t, 0);
+    run(t, [&](std::size_t) {
+        // This thread's own part, or, if another thread took it, the first part nobody has.
+        const std::size_t own = tl_pool == this ? tl_index : 0;
+        std::size_t k = own;
+        if (claimed_.fetch_or(std::uint64_t{1} << k) & (std::uint64_t{1} << k))
+            for (k = 0; claimed_.fetch_or(std::uint64_t{1} << k) & (std::uint64_t{1} << k); ++k) {
+            }
+        const auto start = std::chrono::steady_clock::now();
+        part(k);
+        part_time_[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        part_own_[k] = k == own;
+    });
+    if (!site || !fixed_shares_.empty()) return;
+    // Thread k ran sizes[k] units at sizes[k]/time[k] units a second; the shares move part of
+    // the way to those speeds' fractions (once all take equal times they stay). A part run by
+    // another thread, or too small to time, teaches nothing.
+    double speed_sum = 0.0;
+    for (std::size_t k = 0; k < t; ++k) {
+        if (!part_own_[k] || sizes[k] < kSplitMinUnits || !(part_time_[k] > 0.0)) return;
+        speed_sum += static_cast<double>(sizes[k]) / part_time_[k];
+    }
+    std::vector<double>& share = shares_of(site);
+    for (std::size_t k = 0; k < t; ++k)
+        share[k] += kSplitLearningRate * (static_cast<double>(sizes[k]) / part_time_[k] / speed_sum - share[k]);
+    // Shares below the floor are lifted to it, the others giving up the difference in
+    // proportion to what they hold above it (t × floor ≤ 1, so they hold enough).
+    const double floor = kSplitMinShare / static_cast<double>(t);
+    double lifted = 0.0, above = 0.0;
+    for (double& f : share) {
+        if (f < floor)
+            lifted += floor - f, f = floor;
+        else
+            above += f - floor;
+    }
+    if (lifted > 0.0)
+        for (double& f : share)
+            if (f > floor) f -= lifted * (f - floor) / above;
+}
+
+void ThreadPool::run_split(const void* site, std::size_t n, std::size_t tasks,
+                           const std::function<void(std::size_t, std::size_t, std::size_t)>& fn) {
+    if (tasks < threads()) {
+        run(tasks, [&](std::size_t k) { fn(k, k * n / tasks, (k + 1) * n / tasks); });
+        return;
+    }
+    const std::vector<std::size_t> bounds = split(site, n);
+    std::vector<std::size_t> sizes(threads());
+    for (std::size_t k = 0; k < sizes.size(); ++k) sizes[k] = bounds[k + 1] - bounds[k];
+    run_parts(site, sizes, [&](std::size_t k) { fn(k, bounds[k], bounds[k + 1]); });
 }
 
 void ThreadPool::run_batch(std::size_t tasks, const std::function<void(std::size_t)>& fn) {

@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <span>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 namespace vbx {
@@ -24,6 +26,28 @@ public:
     unsigned threads() const { return static_cast<unsigned>(workers_.size()) + 1; }
     /// Run fn(0) … fn(tasks - 1) across the threads; returns when all are done.
     void run(std::size_t tasks, const std::function<void(std::size_t)>& fn);
+
+    // Parts split by the threads' speeds. A stage that hands out one part a thread keeps each
+    // thread's data in its own cache, but with equal parts it waits for its slowest thread: a
+    // core that another program shares, a slower core, or a part whose rows hold more
+    // contacts. So each stage (its `site`: the address of a static of its own) learns how
+    // fast each thread ran its part, in the stage's own unit of work, and splits the next run
+    // so that all finish together. Which thread runs which part never changes a result: the
+    // callers' parts are independent.
+
+    /// Run part(k) for k in [0, threads()), part k on thread k (the caller is thread 0) unless
+    /// that thread is not there to take it in time, and learn from the parts' `sizes` and
+    /// times for `site` (nullptr: learn nothing). Any other number of parts runs as run().
+    void run_parts(const void* site, std::span<const std::size_t> sizes, const std::function<void(std::size_t)>& part);
+    /// threads() + 1 boundaries from 0 to `total`, splitting it by what `site` learnt.
+    std::vector<std::size_t> split(const void* site, std::size_t total);
+    /// fn(k, begin, end) over [0, n) split by split(site, n), one part a thread, through
+    /// run_parts; in `tasks` equal chunks through run() when tasks < threads().
+    void run_split(const void* site, std::size_t n, std::size_t tasks,
+                   const std::function<void(std::size_t, std::size_t, std::size_t)>& fn);
+    /// From now on every split by these fractions (one a thread, summing to 1), learning
+    /// nothing; empty: learn again. For tests that a result does not depend on the split.
+    void fix_shares(std::vector<double> shares);
 
     /// The machine's hardware threads (at least 1).
     static unsigned hardware_threads();
@@ -41,6 +65,16 @@ private:
     void run_batch(std::size_t tasks, const std::function<void(std::size_t)>& fn);
 
     std::vector<std::thread> workers_;
+    std::vector<double>& shares_of(const void* site);
+
+    // Each site's fractions of a split, one a thread, summing to 1; written by the caller only.
+    std::unordered_map<const void*, std::vector<double>> shares_;
+    std::vector<double> fixed_shares_;
+    // A run_parts run: which parts are taken (bit k), each part's time and whether its own
+    // thread ran it.
+    alignas(64) std::atomic<std::uint64_t> claimed_{0};
+    std::vector<double> part_time_;
+    std::vector<unsigned char> part_own_;
     const std::function<void(std::size_t)>* fn_ = nullptr; // written before the run is published
     alignas(64) std::atomic<std::uint64_t> run_{0};
     alignas(64) std::atomic<std::size_t> finished_{0};
