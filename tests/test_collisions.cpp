@@ -143,7 +143,9 @@ TEST(HardCases, TouchingPileStartsWithoutEndlessSeparation) {
 // warm-started impulse pass) and on galton (static pegs) and hard_same_point (coincident
 // centres, whose push direction is drawn from the two ids), with the methods that keep a
 // velocity as state as well as Verlet, on 2 threads. The positions stay one array that
-// follows the world (the Python module hands out views of it).
+// follows the world (the Python module hands out views of it), from the first time they are
+// handed out: a third solver hands them out only at frame 60 (until then its hash and energy
+// read them worked out when asked), and its array follows it from there.
 TEST(Renumbering, ChangesNothingAUserSees) {
     auto every_input = [](Scene s) {
         for (std::size_t i = 0; i < s.particles.size(); ++i) {
@@ -178,11 +180,19 @@ TEST(Renumbering, ChangesNothingAUserSees) {
     variants.push_back({"hard_same_point", shipped("hard_same_point.toml")});
     for (Variant& v : variants) {
         const Scene& s = v.scene;
-        Solver never(s, 2, 0), always(s, 2, 1);
+        Solver never(s, 2, 0), always(s, 2, 1), late(s, 2, 1);
         const std::span<const double> held = always.positions(); // one array for the world's life
+        std::span<const double> late_held;                       // `late` hands its positions out at frame 60
         const std::int64_t frames = std::min<std::int64_t>(s.steps() / s.substeps, 120);
         for (std::int64_t f = 0; f < frames; ++f) {
-            for (int k = 0; k < s.substeps; ++k) never.step(), always.step();
+            for (int k = 0; k < s.substeps; ++k) never.step(), always.step(), late.step();
+            ASSERT_EQ(never.state_hash(), late.state_hash()) << v.name << ", frame " << f; // worked out when asked
+            ASSERT_EQ(never.potential_energy(), late.potential_energy()) << v.name << ", frame " << f;
+            if (f == 60) late_held = late.positions();
+            if (f >= 60) {
+                ASSERT_EQ(late.positions().data(), late_held.data()) << v.name << ", frame " << f;
+                ASSERT_TRUE(std::ranges::equal(never.positions(), late_held)) << v.name << ", frame " << f;
+            }
             ASSERT_TRUE(std::ranges::equal(never.positions(), always.positions())) << v.name << ", frame " << f;
             ASSERT_TRUE(std::ranges::equal(never.velocities(), always.velocities())) << v.name << ", frame " << f;
             ASSERT_EQ(never.kinetic_energy(), always.kinetic_energy()) << v.name << ", frame " << f;

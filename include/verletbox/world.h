@@ -1,6 +1,7 @@
 #pragma once
 // The particle world (docs/architecture.md): flat arrays indexed by particle id, advanced one
 // step h at a time. Results depend on the definition alone, never on the thread count.
+// One thread at a time may use a World: its readers keep caches (velocities, positions by id).
 #include <cstdint>
 #include <memory>
 #include <span>

@@ -82,12 +82,8 @@ Solver::Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_
         }
         if (collisions_->response == ContactResponse::velocity) separate_initial_overlaps();
     }
-    // Only a world whose collision stage uses the grid renumbers. Such a solver keeps the
-    // positions by id as well, written by every step's write-back, so that positions() is one
-    // array for the world's life that follows it as it steps (the Python module hands out
-    // views of it), whatever the slots are.
+    // Only a world whose collision stage uses the grid renumbers (see keeps_positions_by_id).
     if (!(collisions_ && collisions_->circles && collisions_->broad_phase == BroadPhase::grid)) renumber_sorts_ = 0;
-    if (keeps_positions_by_id()) x_by_id_ = state_.x;
 }
 
 // Circles placed overlapping are pushed apart before the first step, as positions only: they
@@ -319,8 +315,7 @@ void Solver::solve_contact_velocities() {
 
 void Solver::scatter_with_velocities() {
     std::vector<double>* kept = kept_velocity();
-    double* const mirror =
-        keeps_positions_by_id() ? x_by_id_.data() : nullptr; // positions by id, kept (see the constructor)
+    double* const mirror = keeps_positions_by_id() ? x_by_id_.data() : nullptr; // positions by id, once handed out
     std::atomic<bool> runaway{false};
     parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
         bool any = false; // check_finite's test, on every centre as it is written
@@ -380,8 +375,7 @@ void Solver::scatter() {
     // Positions moved by relaxation carry their velocity change with them: implicitly for the
     // Verlet family (x - x_prev), explicitly (v += Δx/h) for methods that keep v.
     std::vector<double>* v = kept_velocity();
-    double* const mirror =
-        keeps_positions_by_id() ? x_by_id_.data() : nullptr; // positions by id, kept (see the constructor)
+    double* const mirror = keeps_positions_by_id() ? x_by_id_.data() : nullptr; // positions by id, once handed out
     parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
             const std::size_t i = slot_[k];
@@ -400,7 +394,7 @@ void Solver::scatter() {
 
 OverlapStats Solver::overlap_stats() {
     if (!collisions_ || !collisions_->circles) return {};
-    return overlap_stats_of(positions(), by_id_.radius, by_id_.fixed, pool_.get());
+    return overlap_stats_of(positions_by_id(), by_id_.radius, by_id_.fixed, pool_.get());
 }
 
 void Solver::check_finite() {
@@ -479,7 +473,25 @@ std::span<const double> Solver::by_id(std::span<const double> slots, std::vector
     return out;
 }
 
-std::span<const double> Solver::positions() const { return keeps_positions_by_id() ? x_by_id_ : state_.x; }
+std::span<const double> Solver::positions() const {
+    if (renumber_sorts_ == 0) return state_.x;
+    const std::span<const double> x = positions_by_id();
+    positions_handed_out_ = true; // from now on every write-back keeps x_by_id_
+    return x;
+}
+
+std::span<const double> Solver::positions_by_id() const {
+    if (renumber_sorts_ == 0) return state_.x;
+    if (!positions_handed_out_ && positions_at_ != state_.step) { // x_by_id_ itself, never state_.x
+        positions_at_ = state_.step;
+        x_by_id_.resize(state_.x.size());
+        if (id_of_slot_.empty())
+            std::copy(state_.x.begin(), state_.x.end(), x_by_id_.begin());
+        else
+            by_id(state_.x, x_by_id_);
+    }
+    return x_by_id_;
+}
 
 std::span<const double> Solver::velocities() {
     const std::span<const double> v = velocities_in_slots();
@@ -516,12 +528,12 @@ double Solver::kinetic_energy() {
 }
 
 double Solver::potential_energy() const {
-    return vbx::potential_energy(by_id_.forces, {positions(), {}, by_id_.mass, by_id_.fixed});
+    return vbx::potential_energy(by_id_.forces, {positions_by_id(), {}, by_id_.mass, by_id_.fixed});
 }
 
 std::string Solver::state_hash() {
     StateHash hash;
-    hash.add(positions());
+    hash.add(positions_by_id());
     hash.add(velocities());
     return hash.hex();
 }

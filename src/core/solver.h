@@ -42,7 +42,9 @@ public:
     double time() const { return state_.t; }
     std::int64_t steps_taken() const { return state_.step; }
     std::int64_t force_evaluations() const { return state_.force_evals; }
-    std::span<const double> positions() const; // 2N, x0 y0 x1 y1 … by id
+    /// 2N, x0 y0 x1 y1 … by id: one array for the solver's life from the first call on, which
+    /// follows it as it steps (the Python module hands out views of it).
+    std::span<const double> positions() const;
     /// Velocities at the current time (reconstructed for the Verlet family; see sync_velocity).
     std::span<const double> velocities();
     std::span<const double> masses() const { return by_id_.mass; }
@@ -72,8 +74,13 @@ public:
     std::span<const double> constant_acceleration();
 
 private:
-    std::uint64_t renumber_sorts_;                                     // 0 unless the collision stage uses the grid
-    bool keeps_positions_by_id() const { return renumber_sorts_ > 0; } // in x_by_id_, for the world's life
+    std::uint64_t renumber_sorts_; // 0 unless the collision stage uses the grid
+    // Positions by id in x_by_id_, written by every write-back: once positions() has handed
+    // them out, in a solver that renumbers (else its state is by id). Until then internal
+    // readers have them worked out when asked (positions_by_id): the write-back's scattered
+    // writes by id took 3.7 % of pile_100k's time on 2 threads.
+    bool keeps_positions_by_id() const { return renumber_sorts_ > 0 && positions_handed_out_; }
+    std::span<const double> positions_by_id() const;
     /// What the forces read of the particles: by slot, or by id.
     struct ForceParticles {
         const ForceSet& forces;
@@ -129,7 +136,9 @@ private:
         std::vector<double> mass, inv_mass, radius;
         std::vector<std::uint8_t> fixed;
     } by_id_;
-    std::vector<double> x_by_id_; // written by each write-back (see the constructor)
+    mutable std::vector<double> x_by_id_;    // see keeps_positions_by_id()
+    mutable std::int64_t positions_at_ = -1; // the step x_by_id_ was worked out at, until handed out
+    mutable bool positions_handed_out_ = false;
     std::vector<double> v_by_id_; // velocities() by id, at step velocities_at_
     std::int64_t velocities_at_ = -1;
     std::vector<double> share_weight_;    // relaxation: 1 or 1/m, 0 for static circles
