@@ -283,7 +283,8 @@ TEST(Grid, SortIsTheSameOnAnyThreadCountAndSortsByCellThenId) {
     // The threads' shares as they learn, and then fixed far from even, one thread with none.
     const std::vector<std::vector<double>> shares{{}, {}, {}, {}, {0.1, 0.9}, {1.0, 0.0}, {0.0, 0.3, 0.7}};
     for (std::size_t run = 0; run < shares.size(); ++run) {
-        const unsigned threads = run < 4 ? std::vector<unsigned>{1, 2, 3, 8}[run] : static_cast<unsigned>(shares[run].size());
+        const unsigned threads =
+            run < 4 ? std::vector<unsigned>{1, 2, 3, 8}[run] : static_cast<unsigned>(shares[run].size());
         ThreadPool pool(threads);
         pool.fix_shares(shares[run]);
         const RelaxBodies b = random_bodies(n, 23, 150.0, 0.2, 0.5);
