@@ -34,7 +34,7 @@ struct BodyPair {
 };
 
 /// The pairs a Gauss–Seidel pass found near contact (kContactListMargin), in the pass's order:
-/// per parity (even rows, then odd rows), one list per task of that stage.
+/// per parity (even rows, then odd rows), one list per thread's block of rows (row_blocks).
 struct ContactLists {
     std::vector<std::vector<BodyPair>> parity[2];
     // Each list's length after each of its rows, so that a later stage can split the pairs

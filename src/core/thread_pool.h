@@ -64,8 +64,9 @@ private:
     void drain();
     void run_batch(std::size_t tasks, const std::function<void(std::size_t)>& fn);
 
+    std::vector<double>& shares_of(const void* site); // made even on first use
+
     std::vector<std::thread> workers_;
-    std::vector<double>& shares_of(const void* site);
 
     // Each site's fractions of a split, one a thread, summing to 1; written by the caller only.
     std::unordered_map<const void*, std::vector<double>> shares_;
