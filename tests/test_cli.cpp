@@ -130,17 +130,44 @@ TEST_F(Cli, BenchPrintsCsvRows) {
     EXPECT_EQ(run("bench " + vbx::test::scene_path("pendulum_10.toml")).code, 2);
 }
 
+// `bench ARGS`'s first row's accuracy columns: mean and max overlap, kinetic energy at the end
+// and over the last second (the same bits whatever makes only the speed differ).
+std::string bench_accuracy(const std::string& args) {
+    const Result r = run("bench " + args);
+    EXPECT_EQ(r.code, 0) << r.out;
+    const std::size_t row = r.out.find('\n') + 1;
+    const std::string line = r.out.substr(row, r.out.find('\n', row) - row);
+    std::size_t at = line.size();
+    for (int c = 0; c < 4; ++c) at = line.rfind(',', at - 1);
+    return line.substr(at);
+}
+
+// bench --substeps N runs the scene at N steps a frame over the same frames: the accuracy
+// columns are those of the scene file itself written with `substeps = N`, and they differ from
+// the scene's default 8 (a test that the flag reaches the run).
+TEST_F(Cli, BenchSubstepsRunsTheSceneAtThatStep) {
+    auto accuracy = [](const std::string& scene, const std::string& flag) {
+        return bench_accuracy(scene + " --frames 30 --threads 1" + flag);
+    };
+    const std::string scene = vbx::test::scene_path("pile_400.toml");
+    std::string text = read(scene);
+    const std::size_t at = text.find("[time]\n");
+    ASSERT_NE(at, std::string::npos);
+    ASSERT_EQ(text.find("\nsubsteps"), std::string::npos) << "pile_400.toml is expected to take the default 8";
+    text.insert(at + 7, "substeps = 4\n");
+    const fs::path four = dir_ / "pile_400_4.toml";
+    std::ofstream(four) << text;
+    const std::string flagged = accuracy(scene, " --substeps 4");
+    EXPECT_EQ(flagged, accuracy(four.string(), ""));
+    EXPECT_NE(flagged, accuracy(scene, ""));
+    EXPECT_EQ(run("bench " + scene + " --substeps 0").code, 2);
+}
+
 // bench --kernels: the baseline loops give the accuracy columns of the default (the best this
 // CPU runs), and an unknown name is a bad flag.
 TEST_F(Cli, BenchKernelsChangeSpeedOnly) {
-    auto accuracy = [&](const std::string& flag) {
-        const Result r = run("bench " + vbx::test::scene_path("galton.toml") + " --frames 20 --threads 1" + flag);
-        EXPECT_EQ(r.code, 0) << r.out;
-        const std::size_t row = r.out.find('\n') + 1;
-        std::string line = r.out.substr(row, r.out.find('\n', row) - row);
-        std::size_t at = line.size();
-        for (int c = 0; c < 4; ++c) at = line.rfind(',', at - 1);
-        return line.substr(at);
+    auto accuracy = [](const std::string& flag) {
+        return bench_accuracy(vbx::test::scene_path("galton.toml") + " --frames 20 --threads 1" + flag);
     };
     const std::string best = accuracy("");
     EXPECT_EQ(accuracy(" --kernels baseline"), best);

@@ -55,6 +55,12 @@ struct Scene : WorldDef {
     std::int64_t steps() const;
     /// Time between output frames, s.
     double frame_interval() const { return h * substeps; }
+    /// `n` steps a frame over the same frames: h becomes frame_interval() / n (the speed
+    /// against error of a step count, as `bench --substeps` and the report's sweep run it).
+    void set_substeps(int n) {
+        h = frame_interval() / n;
+        substeps = n;
+    }
 };
 
 inline std::string_view color_mode_name(ColorMode c) { return name_of(c); }

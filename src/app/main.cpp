@@ -276,10 +276,12 @@ struct BenchArgs {
     int repeat = 1;
     bool box2d = false;
     std::optional<vbx::Kernels> kernels; // default: the best this CPU runs
+    std::optional<int> substeps;         // default: the scene's
 };
 
 int bench(const BenchArgs& args) {
-    const vbx::Scene scene = vbx::load_scene_file(args.scene);
+    vbx::Scene scene = vbx::load_scene_file(args.scene);
+    if (args.substeps) scene.set_substeps(*args.substeps);
     if (scene.pendulum) {
         fmt::print(stderr, "{}: bench runs particle scenes; a pendulum scene has no world to time\n", args.scene);
         return kExitScene;
@@ -499,6 +501,11 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 1000))
         ->option_text("N");
     bench_cmd->add_flag("--box2d", bench_args.box2d, "Time Box2D 2.4.1 on the same scene after each run");
+    bench_cmd
+        ->add_option("--substeps", bench_args.substeps,
+                     "Steps a frame instead of the scene's, over the same frames (h = frame interval / N)")
+        ->check(CLI::Range(1, 1000))
+        ->option_text("N");
     {
         std::map<std::string, vbx::Kernels> names;
         for (std::string_view n : vbx::names_of<vbx::Kernels>()) names.emplace(n, *vbx::from_name<vbx::Kernels>(n));

@@ -8,11 +8,9 @@ namespace vbx {
 
 std::vector<CollisionSweepRow> collision_sweep(const Scene& pile, const CollisionSweepPlan& plan) {
     std::vector<CollisionSweepRow> rows;
-    const double interval = pile.frame_interval();
     auto run = [&](int s, int p, bool warm) {
         Scene scene = pile;
-        scene.substeps = s;
-        scene.h = interval / s;
+        scene.set_substeps(s);
         if (scene.collisions) scene.collisions->passes = p, scene.collisions->warm_start = warm; // as labelled
         CollisionSweepRow r;
         r.substeps = s;
