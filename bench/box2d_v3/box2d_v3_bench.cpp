@@ -4,7 +4,7 @@
 // 2.4.1, which `verletbox bench --box2d` uses, and the two cannot share one build (both are the
 // CMake package `box2d`).
 //
-//   box2d_v3_bench [--frames N] [--threads N] [--repeat N] [--substeps N] SCENE...
+//   box2d_v3_bench [--frames N] [--threads N] [--repeat N] [--substeps N] [--vbx-substeps N] SCENE...
 //
 // Each repeat runs verletbox, then Box2D v3, on each scene (interleaved, so that a noisy spell of
 // a shared machine hits both); one CSV row per run on stdout, and the median ratio per scene on
@@ -13,7 +13,9 @@
 // and restitution threshold, the window as four static segments, the scene's gravity, sleep
 // off, `--substeps` substeps a frame (Box2D's default, 4) and `--threads` workers. Overlaps
 // are measured by verletbox's own overlap statistics on both engines' states; the settled energy is the mean
-// kinetic energy over the last second of the run, per circle.
+// kinetic energy over the last second of the run, per circle. verletbox runs the scene's
+// substeps, or `--vbx-substeps` over the same frames (Scene::set_substeps), so that both engines
+// can also be timed at one step count.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -35,13 +37,16 @@ struct Row {
 
 using Clock = std::chrono::steady_clock;
 
-// The last second's frames: their mean kinetic energy per circle.
+// The last second's frames: their mean kinetic energy per circle. Read only in that second, as
+// `verletbox bench` reads it: a read walks every body between two timed steps, and each
+// engine's next step would then start on caches the read has filled.
 struct SettledEnergy {
     int first_frame, seen = 0;
     double sum = 0.0;
-    void add(int frame, double ke, std::size_t n) {
+    template <class Energy>
+    void add(int frame, Energy&& kinetic_energy, std::size_t n) {
         if (frame < first_frame) return;
-        sum += ke / static_cast<double>(n);
+        sum += kinetic_energy() / static_cast<double>(n);
         ++seen;
     }
     double mean() const { return seen ? sum / seen : 0.0; }
@@ -61,7 +66,8 @@ Row run_verletbox(const vbx::Scene& s, int frames, unsigned threads) {
         const auto t0 = Clock::now();
         w.step(s.substeps);
         stepping += Clock::now() - t0;
-        e.add(f, w.kinetic_energy(), w.size());
+        e.add(
+            f, [&] { return w.kinetic_energy(); }, w.size());
     }
     const vbx::OverlapStats o = w.overlap_stats();
     return {std::chrono::duration<double, std::milli>(stepping).count() / frames, o.mean_overlap, o.max_overlap,
@@ -130,7 +136,7 @@ Row run_box2d_v3(const vbx::Scene& s, int frames, int threads, int substeps) {
         const auto t0 = Clock::now();
         b2World_Step(world, dt, substeps);
         stepping += Clock::now() - t0;
-        e.add(f, kinetic_energy(), n);
+        e.add(f, kinetic_energy, n);
     }
     for (std::size_t i = 0; i < n; ++i) {
         const b2Pos p = b2Body_GetPosition(bodies[i]);
@@ -155,22 +161,25 @@ double median(std::vector<double> v) {
 }
 
 int usage() {
-    std::fprintf(stderr, "usage: box2d_v3_bench [--frames N] [--threads N] [--repeat N] [--substeps N] SCENE...\n");
+    std::fprintf(stderr,
+                 "usage: box2d_v3_bench [--frames N] [--threads N] [--repeat N] [--substeps N] [--vbx-substeps N] "
+                 "SCENE...\n");
     return 2;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-    int frames = 600, threads = 1, repeat = 3, substeps = 4;
+    int frames = 600, threads = 1, repeat = 3, substeps = 4, vbx_substeps = 0; // 0: the scene's
     std::vector<std::string> scenes;
     for (int a = 1; a < argc; ++a) {
         const std::string arg = argv[a];
-        int* target = arg == "--frames"     ? &frames
-                      : arg == "--threads"  ? &threads
-                      : arg == "--repeat"   ? &repeat
-                      : arg == "--substeps" ? &substeps
-                                            : nullptr;
+        int* target = arg == "--frames"         ? &frames
+                      : arg == "--threads"      ? &threads
+                      : arg == "--repeat"       ? &repeat
+                      : arg == "--substeps"     ? &substeps
+                      : arg == "--vbx-substeps" ? &vbx_substeps
+                                                : nullptr;
         if (target) {
             if (a + 1 == argc) return usage();
             char* end = nullptr;
@@ -194,6 +203,7 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "%s\n", e.what());
             return 2;
         }
+        if (vbx_substeps > 0) s.set_substeps(vbx_substeps);
         if (!s.collisions) {
             std::fprintf(stderr, "%s: no [collisions]: nothing to compare\n", file.c_str());
             return 2;
