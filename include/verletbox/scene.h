@@ -4,6 +4,7 @@
 // plus how long to run it, how to draw it, where to write it and how Box2D runs it.
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -57,7 +58,9 @@ struct Scene : WorldDef {
     double frame_interval() const { return h * substeps; }
     /// `n` steps a frame over the same frames: h becomes frame_interval() / n (the speed
     /// against error of a step count, as `bench --substeps` and the report's sweep run it).
+    /// Throws std::invalid_argument for n < 1.
     void set_substeps(int n) {
+        if (n < 1) throw std::invalid_argument("substeps must be at least 1");
         h = frame_interval() / n;
         substeps = n;
     }

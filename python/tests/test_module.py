@@ -247,3 +247,26 @@ def test_kernels_change_speed_only(scene_path):
     if best == "baseline":
         with pytest.raises(ValueError):
             vb.use_kernels("x86-64-v3")
+
+
+# Scene.set_substeps(n): n steps a frame over the same frames, the state of the scene file
+# written with `substeps = n` to the last bit; the frames keep their interval.
+def test_set_substeps_runs_the_scene_at_that_step(scene_path, tmp_path):
+    text = open(scene_path("pile_400.toml")).read()
+    assert "\nsubsteps" not in text  # the default 8
+    four = tmp_path / "pile_400_4.toml"
+    four.write_text(text.replace("[time]\n", "[time]\nsubsteps = 4\n", 1))
+    scene = vb.load_scene(scene_path("pile_400.toml"))
+    interval, h = scene.frame_interval, scene.h
+    scene.set_substeps(4)
+    assert scene.substeps == 4
+    assert scene.frame_interval == pytest.approx(interval, rel=1e-15)
+    assert scene.h == pytest.approx(2 * h, rel=1e-15)
+    hashes = []
+    for s in (scene, vb.load_scene(str(four))):
+        world = vb.World(s, threads=2)
+        world.step(30 * s.substeps)
+        hashes.append(world.state_hash())
+    assert hashes[0] == hashes[1]
+    with pytest.raises(ValueError):
+        scene.set_substeps(0)

@@ -240,6 +240,8 @@ PYBIND11_MODULE(_core, m) {
         .def_readonly("source", &Scene::source)
         .def_readwrite("duration", &Scene::duration)
         .def_readonly("substeps", &Scene::substeps)
+        .def("set_substeps", &Scene::set_substeps, py::arg("n"),
+             "Run n steps a frame over the same frames: h becomes frame_interval / n")
         .def_property_readonly("steps", &Scene::steps)
         .def_property_readonly("frame_interval", &Scene::frame_interval)
         .def_property_readonly("render_size", [](const Scene& s) {
