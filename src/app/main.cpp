@@ -503,8 +503,9 @@ int main(int argc, char** argv) {
     bench_cmd->add_flag("--box2d", bench_args.box2d, "Time Box2D 2.4.1 on the same scene after each run");
     bench_cmd
         ->add_option("--substeps", bench_args.substeps,
-                     "Steps a frame instead of the scene's, over the same frames (h = frame interval / N)")
-        ->check(CLI::Range(1, 1000))
+                     "Steps a frame instead of the scene's (1-10000, as the scene key), over the same frames "
+                     "(h = frame interval / N)")
+        ->check(CLI::Range(1, 10000))
         ->option_text("N");
     {
         std::map<std::string, vbx::Kernels> names;
