@@ -37,9 +37,9 @@ struct Row {
 
 using Clock = std::chrono::steady_clock;
 
-// The last second's frames: their mean kinetic energy per circle. Read only in that second, as
-// `verletbox bench` reads it: a read walks every body between two timed steps, and each
-// engine's next step would then start on caches the read has filled.
+// The last second's frames: their mean kinetic energy per circle, read (outside the timed part)
+// only in that second, as `verletbox bench` reads it. Reading it after every frame changed
+// neither engine's time (docs/performance.md "At Box2D v3's step count").
 struct SettledEnergy {
     int first_frame, seen = 0;
     double sum = 0.0;
