@@ -136,22 +136,32 @@ inline void shares(const RelaxBodies& b, const ContactRow& r, double& si, double
     si = wi / wsum, sj = wj / wsum;
 }
 
-// A later sweep over a list of contacts: each one's normal velocity set again from its
-// approach, as the first sweep set it (a bounced pair is not among the rows, so e plays no
-// part). The velocity of a run of rows' common first circle is held in registers: rows come
-// in the position pass's order, so a circle's rows follow each other, and storing and loading
-// it between two of them sits on the chain of dependent rows. No row's second circle is the
-// first, so the held velocity is never read from memory stale.
-inline void solve_rows(const RelaxBodies& b, std::vector<Motion>& m, const std::vector<ContactRow>& rows) {
-    if (rows.empty()) return;
-    std::uint32_t held = rows[0].i;
+// Pairs (or rows) in the position pass's order, fn(pair, vx, vy) for each, with the velocity
+// (vx, vy) of a run's common first circle held in registers: a circle's pairs follow each
+// other, and storing and loading its velocity between two of them sits on the chain of
+// dependent pairs. No pair's second circle is the first, so the held velocity is never read
+// from memory stale.
+template <class Pair, class Fn>
+inline void with_first_held(std::vector<Motion>& m, std::span<const Pair> pairs, Fn&& fn) {
+    if (pairs.empty()) return;
+    std::uint32_t held = pairs[0].i;
     double avx = m[held].vx, avy = m[held].vy;
-    for (const ContactRow& r : rows) {
-        if (r.i != held) {
+    for (const Pair& q : pairs) {
+        if (q.i != held) {
             m[held].vx = avx, m[held].vy = avy;
-            held = r.i;
+            held = q.i;
             avx = m[held].vx, avy = m[held].vy;
         }
+        fn(q, avx, avy);
+    }
+    m[held].vx = avx, m[held].vy = avy;
+}
+
+// A later sweep over a list of contacts: each one's normal velocity set again from its
+// approach, as the first sweep set it (a bounced pair is not among the rows, so e plays no
+// part).
+inline void solve_rows(const RelaxBodies& b, std::vector<Motion>& m, const std::vector<ContactRow>& rows) {
+    with_first_held(m, std::span(rows), [&](const ContactRow& r, double& avx, double& avy) {
         double si, sj;
         shares(b, r, si, sj);
         Motion& c = m[r.j];
@@ -159,8 +169,31 @@ inline void solve_rows(const RelaxBodies& b, std::vector<Motion>& m, const std::
         const double dvn = inelastic_change(vn, r.an);
         avx -= si * dvn * r.nx, avy -= si * dvn * r.ny;
         c.vx += sj * dvn * r.nx, c.vy += sj * dvn * r.ny;
-    }
-    m[held].vx = avx, m[held].vy = avy;
+    });
+}
+
+// The first sweep at e = μ = 0 over pairs in contact: contact_pair<false>'s arithmetic, bit
+// for bit, with the first circle's velocity held (with_first_held).
+inline void inelastic_pairs(const RelaxBodies& b, std::vector<Motion>& m, std::span<const BodyPair> pairs,
+                            std::vector<ContactRow>* rows) {
+    with_first_held(m, pairs, [&](const BodyPair& q, double& avx, double& avy) {
+        const Body& P = b.body[q.i];
+        const Body& Q = b.body[q.j];
+        const double dx = Q.x - P.x, dy = Q.y - P.y;
+        const double d2 = dx * dx + dy * dy;
+        const double wsum = P.w + Q.w;
+        if (d2 == 0.0 || !(wsum > 0.0)) return;
+        const double inv_d = 1.0 / std::sqrt(d2), nx = dx * inv_d, ny = dy * inv_d;
+        const Motion& a = m[q.i];
+        Motion& c = m[q.j];
+        const double vn = nx * (c.vx - avx) + ny * (c.vy - avy);
+        const double an = nx * (c.ax - a.ax) + ny * (c.ay - a.ay);
+        const double dvn = inelastic_change(vn, an);
+        const double si = P.w / wsum, sj = Q.w / wsum;
+        avx -= si * dvn * nx, avy -= si * dvn * ny;
+        c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
+        if (rows) rows->push_back({q.i, q.j, nx, ny, an});
+    });
 }
 
 // One wall: the circle touches it when within kContactTolerance of its radius; n points into
@@ -371,7 +404,7 @@ void listed_pairs(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p
             touching[n] = q;
             n += in_contact(P, Q, dx * dx + dy * dy);
         }
-        for (std::size_t k = 0; k < n; ++k) contact_pair<false>(b, m, p, touching[k].i, touching[k].j, nullptr, rows);
+        inelastic_pairs(b, m, std::span<const BodyPair>(touching.data(), n), rows);
     }
 }
 
