@@ -47,27 +47,46 @@ inline bool in_contact(const Body& P, const Body& Q, double d2) {
     return d2 < reach * reach;
 }
 
-/// One pair: i and j in contact after the position passes get their normal (and, with
-/// material, tangential) relative velocity set. `Material` false: e = μ = 0 for every circle.
-template <bool kMaterial>
-inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::size_t i, std::size_t j,
-                         std::vector<BodyPair>* bounces, std::vector<ContactRow>* rows) {
+/// One pair at e = μ = 0: i and j in contact after the position passes get their normal
+/// relative velocity set from their approach (inelastic_change), and the pair goes on `rows`
+/// for the later sweeps. Circle i's velocity is (avx, avy), given apart from its Motion so that
+/// a caller can hold it in registers over a run of i's pairs (with_first_held).
+inline void inelastic_pair(const RelaxBodies& b, std::vector<Motion>& m, std::uint32_t i, std::uint32_t j, double& avx,
+                           double& avy, std::vector<ContactRow>* rows) {
+    const Body& P = b.body[i];
+    const Body& Q = b.body[j];
+    const double dx = Q.x - P.x, dy = Q.y - P.y;
+    const double d2 = dx * dx + dy * dy;
+    const double wsum = P.w + Q.w;
+    if (!in_contact(P, Q, d2) || d2 == 0.0 || !(wsum > 0.0)) return;
+    const double inv_d = 1.0 / std::sqrt(d2), nx = dx * inv_d, ny = dy * inv_d;
+    const Motion& a = m[i];
+    Motion& c = m[j];
+    const double vn = nx * (c.vx - avx) + ny * (c.vy - avy);
+    const double an = nx * (c.ax - a.ax) + ny * (c.ay - a.ay);
+    const double dvn = inelastic_change(vn, an);
+    const double si = P.w / wsum, sj = Q.w / wsum; // as shares() works them out for the later sweeps
+    avx -= si * dvn * nx, avy -= si * dvn * ny;
+    c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
+    if (rows) rows->push_back({i, j, nx, ny, an});
+}
+
+/// One pair with material: i and j in contact after the position passes (or that bounced in
+/// them) get their normal and tangential relative velocity set.
+inline void material_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::size_t i, std::size_t j,
+                          std::vector<BodyPair>* bounces, std::vector<ContactRow>* rows) {
     Body& P = b.body[i];
     Body& Q = b.body[j];
     const double dx = Q.x - P.x, dy = Q.y - P.y;
     const double d2 = dx * dx + dy * dy;
     const double wsum = P.w + Q.w;
     const bool touching = in_contact(P, Q, d2);
-    if constexpr (kMaterial) {
-        // Apart now but overlapping before the position passes: a later push in the pass moved
-        // one of them on (the cue ball meeting two balls at once). A bounce is still a bounce.
-        if (!touching) {
-            const double* s = p.start;
-            const double sx = s[2 * j] - s[2 * i], sy = s[2 * j + 1] - s[2 * i + 1], touch = P.r + Q.r;
-            if (!(sx * sx + sy * sy < touch * touch)) return;
-        }
-    } else if (!touching) {
-        return;
+    // Apart now but overlapping before the position passes: a later push in the pass moved
+    // one of them on (the cue ball meeting two balls at once). A bounce is still a bounce.
+    if (!touching) {
+        const double* s = p.start;
+        const double sx = s[2 * j] - s[2 * i], sy = s[2 * j + 1] - s[2 * i + 1], touch = P.r + Q.r;
+        if (!(sx * sx + sy * sy < touch * touch)) return;
     }
     if (d2 == 0.0 || !(wsum > 0.0)) return;
     const double inv_d = 1.0 / std::sqrt(d2), nx = dx * inv_d, ny = dy * inv_d;
@@ -75,58 +94,60 @@ inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactPa
     Motion& c = m[j];
     const double vn = nx * (c.vx - a.vx) + ny * (c.vy - a.vy);
     const double an = nx * (c.ax - a.ax) + ny * (c.ay - a.ay);
-    double e = 0.0, mu = 0.0;
-    bool bounce = false;
-    if constexpr (kMaterial) {
-        const Material& mi = (*p.material)[i];
-        const Material& mj = (*p.material)[j];
-        e = std::max(mi.e, mj.e);
-        bounce = is_bounce(an, e, p.threshold);
-        if (!touching && !bounce) return; // apart, and no bounce
-        mu = std::sqrt(mi.mu * mj.mu);
-    }
-    double dvn;
-    if constexpr (kMaterial)
-        dvn = normal_change(vn, an, e, p.threshold);
-    else
-        dvn = inelastic_change(vn, an);
+    const Material& mi = (*p.material)[i];
+    const Material& mj = (*p.material)[j];
+    const double e = std::max(mi.e, mj.e);
+    const bool bounce = is_bounce(an, e, p.threshold);
+    if (!touching && !bounce) return; // apart, and no bounce
+    const double mu = std::sqrt(mi.mu * mj.mu);
+    const double dvn = normal_change(vn, an, e, p.threshold);
     const double si = P.w / wsum, sj = Q.w / wsum; // as shares() works them out for the later sweeps
     a.vx -= si * dvn * nx, a.vy -= si * dvn * ny;
     c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
     // Solved again in the later sweeps, unless it bounced (settle_bounces has the last word
     // on a bounced pair's velocities).
     if (rows && !bounce) rows->push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), nx, ny, an});
-    if constexpr (kMaterial) {
-        // A bounce is a collision of its own: the contacts met after it in this pass see the
-        // approach it leaves (pairwise collisions one after the other, each keeping energy at
-        // e = 1), and the pair goes on the list whose pushes are taken back in full.
+    // A bounce is a collision of its own: the contacts met after it in this pass see the
+    // approach it leaves (pairwise collisions one after the other, each keeping energy at
+    // e = 1), and the pair goes on the list whose pushes are taken back in full.
+    if (bounce) {
+        const double da = -(1.0 + e) * an;
+        a.ax -= si * da * nx, a.ay -= si * da * ny;
+        c.ax += sj * da * nx, c.ay += sj * da * ny;
+        bounces->push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+    }
+    if (mu > 0.0) {
+        // Coulomb: the tangential relative speed goes, up to μ times the normal change,
+        // target − ṽₙ (at a bounce (1 + e)|ṽₙ|). A bounced pair leaves with ṽ's relative
+        // velocity and its cluster's common push (settle_bounces), so its friction acts on
+        // ṽ's tangential speed and goes into ṽ as the bounce's impulse did; it goes into v
+        // as well, which leaves the push v − ṽ as it was.
+        const double tx = -ny, ty = nx;
+        const double vt = bounce ? tx * (c.ax - a.ax) + ty * (c.ay - a.ay) : tx * (c.vx - a.vx) + ty * (c.vy - a.vy);
+        const double dvt = friction_change(vt, mu, vn + dvn - an);
+        a.vx -= si * dvt * tx, a.vy -= si * dvt * ty;
+        c.vx += sj * dvt * tx, c.vy += sj * dvt * ty;
         if (bounce) {
-            const double da = -(1.0 + e) * an;
-            a.ax -= si * da * nx, a.ay -= si * da * ny;
-            c.ax += sj * da * nx, c.ay += sj * da * ny;
-            bounces->push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+            a.ax -= si * dvt * tx, a.ay -= si * dvt * ty;
+            c.ax += sj * dvt * tx, c.ay += sj * dvt * ty;
         }
-        if (mu > 0.0) {
-            // Coulomb: the tangential relative speed goes, up to μ times the normal change,
-            // target − ṽₙ (at a bounce (1 + e)|ṽₙ|). A bounced pair leaves with ṽ's relative
-            // velocity and its cluster's common push (settle_bounces), so its friction acts on
-            // ṽ's tangential speed and goes into ṽ as the bounce's impulse did; it goes into v
-            // as well, which leaves the push v − ṽ as it was.
-            const double tx = -ny, ty = nx;
-            const double vt =
-                bounce ? tx * (c.ax - a.ax) + ty * (c.ay - a.ay) : tx * (c.vx - a.vx) + ty * (c.vy - a.vy);
-            const double dvt = friction_change(vt, mu, vn + dvn - an);
-            a.vx -= si * dvt * tx, a.vy -= si * dvt * ty;
-            c.vx += sj * dvt * tx, c.vy += sj * dvt * ty;
-            if (bounce) {
-                a.ax -= si * dvt * tx, a.ay -= si * dvt * ty;
-                c.ax += sj * dvt * tx, c.ay += sj * dvt * ty;
-            }
-            // The step's slide goes with the speed friction took (see contact_wall).
-            const double hx = p.h * dvt * tx, hy = p.h * dvt * ty;
-            P.x -= si * hx, P.y -= si * hy;
-            Q.x += sj * hx, Q.y += sj * hy;
-        }
+        // The step's slide goes with the speed friction took (see contact_wall).
+        const double hx = p.h * dvt * tx, hy = p.h * dvt * ty;
+        P.x -= si * hx, P.y -= si * hy;
+        Q.x += sj * hx, Q.y += sj * hy;
+    }
+}
+
+/// One pair: i and j in contact after the position passes get their normal (and, with
+/// material, tangential) relative velocity set. `Material` false: e = μ = 0 for every circle.
+template <bool kMaterial>
+inline void contact_pair(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p, std::size_t i, std::size_t j,
+                         std::vector<BodyPair>* bounces, std::vector<ContactRow>* rows) {
+    if constexpr (kMaterial) {
+        material_pair(b, m, p, i, j, bounces, rows);
+    } else {
+        Motion& a = m[i];
+        inelastic_pair(b, m, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), a.vx, a.vy, rows);
     }
 }
 
@@ -172,28 +193,12 @@ inline void solve_rows(const RelaxBodies& b, std::vector<Motion>& m, const std::
     });
 }
 
-// The first sweep at e = μ = 0 over pairs in contact: contact_pair<false>'s arithmetic, bit
-// for bit, with the first circle's velocity held (with_first_held).
+// The first sweep at e = μ = 0 over pairs in contact (inelastic_pair), with the first
+// circle's velocity held (with_first_held).
 inline void inelastic_pairs(const RelaxBodies& b, std::vector<Motion>& m, std::span<const BodyPair> pairs,
                             std::vector<ContactRow>* rows) {
-    with_first_held(m, pairs, [&](const BodyPair& q, double& avx, double& avy) {
-        const Body& P = b.body[q.i];
-        const Body& Q = b.body[q.j];
-        const double dx = Q.x - P.x, dy = Q.y - P.y;
-        const double d2 = dx * dx + dy * dy;
-        const double wsum = P.w + Q.w;
-        if (d2 == 0.0 || !(wsum > 0.0)) return;
-        const double inv_d = 1.0 / std::sqrt(d2), nx = dx * inv_d, ny = dy * inv_d;
-        const Motion& a = m[q.i];
-        Motion& c = m[q.j];
-        const double vn = nx * (c.vx - avx) + ny * (c.vy - avy);
-        const double an = nx * (c.ax - a.ax) + ny * (c.ay - a.ay);
-        const double dvn = inelastic_change(vn, an);
-        const double si = P.w / wsum, sj = Q.w / wsum;
-        avx -= si * dvn * nx, avy -= si * dvn * ny;
-        c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
-        if (rows) rows->push_back({q.i, q.j, nx, ny, an});
-    });
+    with_first_held(
+        m, pairs, [&](const BodyPair& q, double& avx, double& avy) { inelastic_pair(b, m, q.i, q.j, avx, avy, rows); });
 }
 
 // One wall: the circle touches it when within kContactTolerance of its radius; n points into
