@@ -47,6 +47,17 @@ inline bool in_contact(const Body& P, const Body& Q, double d2) {
     return d2 < reach * reach;
 }
 
+// A contact's normal velocity set from its approach at e = 0 (inelastic_change), the change
+// shared by sᵢ and sⱼ along n; circle i's velocity is (avx, avy), c is circle j's motion. The
+// first sweep (inelastic_pair) and the later ones (solve_rows) make the same change.
+inline void inelastic_normal(double nx, double ny, double an, double si, double sj, double& avx, double& avy,
+                             Motion& c) {
+    const double vn = nx * (c.vx - avx) + ny * (c.vy - avy);
+    const double dvn = inelastic_change(vn, an);
+    avx -= si * dvn * nx, avy -= si * dvn * ny;
+    c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
+}
+
 /// One pair at e = μ = 0: i and j in contact after the position passes get their normal
 /// relative velocity set from their approach (inelastic_change), and the pair goes on `rows`
 /// for the later sweeps. Circle i's velocity is (avx, avy), given apart from its Motion so that
@@ -62,12 +73,9 @@ inline void inelastic_pair(const RelaxBodies& b, std::vector<Motion>& m, std::ui
     const double inv_d = 1.0 / std::sqrt(d2), nx = dx * inv_d, ny = dy * inv_d;
     const Motion& a = m[i];
     Motion& c = m[j];
-    const double vn = nx * (c.vx - avx) + ny * (c.vy - avy);
     const double an = nx * (c.ax - a.ax) + ny * (c.ay - a.ay);
-    const double dvn = inelastic_change(vn, an);
     const double si = P.w / wsum, sj = Q.w / wsum; // as shares() works them out for the later sweeps
-    avx -= si * dvn * nx, avy -= si * dvn * ny;
-    c.vx += sj * dvn * nx, c.vy += sj * dvn * ny;
+    inelastic_normal(nx, ny, an, si, sj, avx, avy, c);
     if (rows) rows->push_back({i, j, nx, ny, an});
 }
 
@@ -185,11 +193,7 @@ inline void solve_rows(const RelaxBodies& b, std::vector<Motion>& m, const std::
     with_first_held(m, std::span(rows), [&](const ContactRow& r, double& avx, double& avy) {
         double si, sj;
         shares(b, r, si, sj);
-        Motion& c = m[r.j];
-        const double vn = r.nx * (c.vx - avx) + r.ny * (c.vy - avy);
-        const double dvn = inelastic_change(vn, r.an);
-        avx -= si * dvn * r.nx, avy -= si * dvn * r.ny;
-        c.vx += sj * dvn * r.nx, c.vy += sj * dvn * r.ny;
+        inelastic_normal(r.nx, r.ny, r.an, si, sj, avx, avy, m[r.j]);
     });
 }
 
