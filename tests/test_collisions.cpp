@@ -3,9 +3,12 @@
 // threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
+#include <vector>
 
 #include <verletbox/errors.h>
 #include <verletbox/scene_load.h>
@@ -134,6 +137,73 @@ TEST(HardCases, TouchingPileStartsWithoutEndlessSeparation) {
     for (std::size_t i = 0; i < 2 * solver.size(); ++i)
         moved = std::max(moved, std::abs(solver.positions()[i] - start.positions()[i]));
     EXPECT_LE(moved, 1e-12);
+}
+
+// Which circles cannot fit in their window, against the two bounds it rests on: equal circles
+// cover at most π/(2√3) of any region (Thue), and circles of any radii at most all of it. The
+// test is on moving circles only (static ones may overlap each other by design).
+TEST(HardCases, CirclesThatCannotFitAreTheOnesPastTheDensestPacking) {
+    const double thue = std::numbers::pi / (2.0 * std::sqrt(3.0));
+    // 100 equal circles of r = 0.5 m: 78.54 m² of circle. A window of area A holds them only if
+    // 78.54 <= thue A, i.e. A >= 86.60 m².
+    const std::vector<double> equal(100, 0.5);
+    const std::vector<std::uint8_t> moving(100, 0), half_static = [] {
+        std::vector<std::uint8_t> f(100, 0);
+        for (std::size_t i = 0; i < 50; ++i) f[i] = 1;
+        return f;
+    }();
+    const double area = 100 * std::numbers::pi * 0.25, side = std::sqrt(area / thue);
+    EXPECT_TRUE(moving_circles_cannot_fit(equal, moving, side * 0.999, side));
+    EXPECT_FALSE(moving_circles_cannot_fit(equal, moving, side * 1.001, side));
+    EXPECT_FALSE(moving_circles_cannot_fit(equal, half_static, side * 0.6, side)); // 50 moving ones fit
+    // Two radii: denser packings than Thue's exist, so only more circle than window is sure.
+    std::vector<double> mixed = equal;
+    mixed[0] = 0.25;
+    const double mixed_area = 99 * std::numbers::pi * 0.25 + std::numbers::pi * 0.0625;
+    EXPECT_FALSE(moving_circles_cannot_fit(mixed, moving, side * 0.999, side));
+    EXPECT_TRUE(moving_circles_cannot_fit(mixed, moving, 0.999 * mixed_area / side, side));
+    EXPECT_FALSE(moving_circles_cannot_fit(mixed, moving, 1.001 * mixed_area / side, side));
+}
+
+// A jam that cannot be separated, 400 circles of r = 0.5 m placed in a 2 × 2 m box in a 12 × 12 m
+// window (314 m² of circle in 144 m²), is given kMaxJammedSeparationPasses and no more, and
+// is left spread over the window rather than where it was placed; a jam of the same circles
+// that fits (a 20 × 20 lattice 10 % into each other with room around it) is given the passes it
+// needs to settle, here more than the jammed cap (measured 1,858): the area, not the passes,
+// tells them apart.
+TEST(HardCases, JamThatCannotFitStopsSeparatingAtItsCap) {
+    auto scene = [](const std::string& world, const std::string& particles) {
+        return load_scene_string("name = 'jam'\n[world]\n" + world +
+                                     "\n[time]\nfps = 60\nsubsteps = 8\nduration = 1.0\n[[particles]]\n" + particles +
+                                     "\nradius = 0.5\n[collisions]\n",
+                                 "jam");
+    };
+    const Scene jammed = scene("width = 12.0\nheight = 12.0",
+                               "kind = 'random'\ncount = 400\nseed = 3\nmin = [5.0, 5.0]\nmax = [7.0, 7.0]");
+    const Solver stuck(jammed, 1);
+    EXPECT_EQ(stuck.separation_passes(), kMaxJammedSeparationPasses);
+    double lo = 12.0, hi = 0.0;
+    for (std::size_t i = 0; i < 2 * stuck.size(); ++i)
+        lo = std::min(lo, stuck.positions()[i]), hi = std::max(hi, stuck.positions()[i]);
+    EXPECT_LT(lo, 1.0); // from a 2 m box to the walls: within a radius and a half of them
+    EXPECT_GT(hi, 11.0);
+
+    const Scene fits = scene("width = 60.0\nheight = 60.0",
+                             "kind = 'grid'\norigin = [20.0, 20.0]\nspacing = [0.9, 0.9]\ncount = [20, 20]");
+    const Solver spread(fits, 1);
+    EXPECT_GT(spread.separation_passes(), kMaxJammedSeparationPasses) << "passes: " << spread.separation_passes();
+    EXPECT_LT(spread.separation_passes(), kMaxInitialSeparationPasses); // it settles
+
+    // `check` and `run` say which of the two a scene is.
+    auto says_capped = [](const Scene& s) {
+        bool capped = false;
+        for (const Advisory& a : advisories(s))
+            capped |= a.text.find("overlaps at t = 0") != std::string::npos &&
+                      a.text.find("for at most 1024 passes, as they cannot all fit") != std::string::npos;
+        return capped;
+    };
+    EXPECT_TRUE(says_capped(jammed));
+    EXPECT_FALSE(says_capped(fits));
 }
 
 // The solver renumbers its arrays into grid order every few sorts (Solver::renumber). That must

@@ -45,6 +45,17 @@ inline constexpr int kMaxInitialImpulseSweeps = 10000;
 /// speed (positions and previous positions move together). A scene that still overlaps after
 /// these is denser than its window allows (`check` says so); its run goes on from there.
 inline constexpr int kMaxInitialSeparationPasses = 20000;
+/// The passes' cap for moving circles that cannot fit in their window at all: more circle area
+/// than window, or, all of one radius, more than the densest packing of equal circles,
+/// π/(2√3) ≈ 90.7 % of it (Thue's theorem). No number of passes separates those; they only move
+/// the jam about. 20,000 circles of r = 0.5 m in a 60 × 60 m window (436 % of it) moved some
+/// circle by more than 2.5 m in every pass sampled of the 20,000, 155 s before the first step
+/// (4.6 s with this cap); a feasible jam, 100,000 circles placed 10 % into each other with room
+/// around them, was still spreading out after all 20,000, so the passes alone cannot tell the
+/// two apart, and the area can.
+/// hard_huge_circle.toml (a circle wider than its window, which the clamp holds at the middle)
+/// settles in 192 passes under this cap.
+inline constexpr int kMaxJammedSeparationPasses = 1024;
 /// The initial separation stops once no circle moves by more than this times the window's
 /// larger side in a pass: 64 ulps of a coordinate there, rounding and nothing more.
 inline constexpr double kInitialSeparationSettled = 64.0 * std::numeric_limits<double>::epsilon();

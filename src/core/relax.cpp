@@ -269,6 +269,20 @@ void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<
 
 } // namespace
 
+bool moving_circles_cannot_fit(std::span<const double> radius, std::span<const std::uint8_t> fixed, double width,
+                               double height) {
+    double area = 0.0, r0 = -1.0;
+    bool equal = true;
+    for (std::size_t i = 0; i < radius.size(); ++i) {
+        if (fixed[i]) continue; // static circles may overlap each other by design: left out, so never counted twice
+        area += std::numbers::pi * radius[i] * radius[i];
+        if (r0 < 0.0) r0 = radius[i];
+        equal = equal && radius[i] == r0;
+    }
+    const double densest = equal ? std::numbers::pi / (2.0 * std::sqrt(3.0)) : 1.0;
+    return area > densest * width * height;
+}
+
 void coincident_direction(std::uint32_t lo, std::uint32_t hi, double& ux, double& uy) {
     Rng rng((static_cast<std::uint64_t>(lo) << 32) | hi);
     const double angle = 2.0 * std::numbers::pi * rng.uniform();

@@ -19,6 +19,13 @@
 
 namespace vbx {
 
+/// True when the moving circles cannot all fit in a width × height window without overlapping:
+/// their area is more than the window's, or, all of one radius, more than π/(2√3) of it (the
+/// densest packing of equal circles). Static circles are left out. A sufficient test, not a
+/// necessary one: circles that pass it may still not fit.
+bool moving_circles_cannot_fit(std::span<const double> radius, std::span<const std::uint8_t> fixed, double width,
+                               double height);
+
 /// One circle as the passes see it: centre, radius, share weight w (1 or 1/m; 0 for static
 /// circles). 32 bytes aligned to 32 (std::vector allocates it aligned), so two records fill a
 /// 64-byte line and none straddles two.

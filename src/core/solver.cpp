@@ -88,11 +88,15 @@ Solver::Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_
 
 // Circles placed overlapping are pushed apart before the first step, as positions only: they
 // start where they touch, at the velocities the scene gave them. Without this the first step's
-// push would be speed (two circles 0.25 m into each other would fly apart).
+// push would be speed (two circles 0.25 m into each other would fly apart). Circles that cannot
+// fit in their window get kMaxJammedSeparationPasses, not kMaxInitialSeparationPasses: their
+// overlaps cannot all go (constants.h).
 void Solver::separate_initial_overlaps() {
     if (!collisions_->circles || size() < 2) return;
     const bool grid = collisions_->broad_phase == BroadPhase::grid;
-    for (int pass = 0; pass < kMaxInitialSeparationPasses; ++pass) {
+    const bool jammed = collisions_->window && moving_circles_cannot_fit(radius_, fixed_, width_, height_);
+    const int max_passes = jammed ? kMaxJammedSeparationPasses : kMaxInitialSeparationPasses;
+    for (int pass = 0; pass < max_passes; ++pass) {
         separation_passes_ = pass + 1;
         if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
         gather(grid ? grid_.order().data() : nullptr);

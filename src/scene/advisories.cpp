@@ -1,5 +1,8 @@
 #include "advisories.h"
 
+#include "constants.h"
+#include "relax.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -244,13 +247,22 @@ std::vector<Advisory> advisories(const Scene& s) {
         const InitialOverlaps o = initial_overlaps(s);
         if (o.pairs > 0) {
             const bool velocity = s.collisions->response == ContactResponse::velocity;
+            std::vector<double> radius;
+            std::vector<std::uint8_t> fixed;
+            for (const ParticleDef& p : s.particles) radius.push_back(p.radius), fixed.push_back(p.fixed ? 1 : 0);
+            // The solver's own test (relax.h): such circles get kMaxJammedSeparationPasses.
+            const bool jammed = s.collisions->window && moving_circles_cannot_fit(radius, fixed, s.width, s.height);
             out.push_back(
                 {fmt::format(
                      "overlaps at t = 0: {}{} pair(s), the worst particles {} and {} by {:.3g} m ({:.0f} % of the "
                      "smaller radius); {}",
                      o.complete ? "" : "at least ", o.pairs, o.a, o.b, o.worst, 100.0 * o.worst_fraction,
-                     velocity ? "they are pushed apart before the first step as positions only, at no speed"
-                              : "response = \"positions\" turns each push into outward speed (energy)"),
+                     !velocity ? "response = \"positions\" turns each push into outward speed (energy)"
+                     : jammed  ? fmt::format("they are pushed apart before the first step as positions only, at no "
+                                              "speed, for at most {} passes, as they cannot all fit",
+                                             kMaxJammedSeparationPasses)
+                               : std::string("they are pushed apart before the first step as positions only, at no "
+                                              "speed")),
                  true});
         }
     }
