@@ -181,7 +181,7 @@ if(VERLETBOX_BENCHMARKS)
 endif()
 
 if(VERLETBOX_FUZZ)
-  foreach(name fuzz_scene fuzz_png)
+  foreach(name fuzz_scene fuzz_step fuzz_png)
     add_executable(${name} fuzz/${name}.cpp)
     target_link_libraries(${name} PRIVATE verletbox_scene verletbox_io verletbox_diff verletbox_flags)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Fuzz the scene loader and the PNG path with libFuzzer (clang, ASan + UBSan, toml++ built from
-# its headers). Usage: tools/fuzz.sh [SECONDS]   (default 60 per harness)
+# Fuzz the scene loader, the engine behind it and the PNG path with libFuzzer (clang, ASan +
+# UBSan, toml++ built from its headers). Usage: tools/fuzz.sh [SECONDS]   (default 60 per harness)
 # First replays fuzz/regressions/ (every past finding must stay fixed), then fuzzes each
 # harness for SECONDS from the seeds (shipped scenes, fuzz/seeds/, the golden images). A
 # finding is written to build/fuzz/findings/ and makes the script fail.
@@ -12,10 +12,11 @@ cmake --build --preset fuzz -j"$(nproc)"
 
 bin=build/fuzz
 mkdir -p "$bin/findings"
-declare -A seeds=([fuzz_scene]="scenes fuzz/seeds/scene" [fuzz_png]="tests/golden fuzz/seeds/png")
-declare -A dict_ext=([fuzz_scene]="toml" [fuzz_png]="png")
+declare -A seeds=([fuzz_scene]="scenes fuzz/seeds/scene" [fuzz_step]="scenes fuzz/seeds/scene"
+                  [fuzz_png]="tests/golden fuzz/seeds/png")
+declare -A dict_ext=([fuzz_scene]="toml" [fuzz_step]="toml" [fuzz_png]="png")
 status=0
-for harness in fuzz_scene fuzz_png; do
+for harness in fuzz_scene fuzz_step fuzz_png; do
   corpus="$bin/corpus/$harness"
   mkdir -p "$corpus"
   for dir in ${seeds[$harness]}; do cp -n "$dir"/*."${dict_ext[$harness]}" "$corpus"/ 2>/dev/null || true; done

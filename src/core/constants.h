@@ -54,7 +54,9 @@ inline constexpr int kMaxInitialSeparationPasses = 20000;
 /// around them, was still spreading out after all 20,000, so the passes alone cannot tell the
 /// two apart, and the area can.
 /// hard_huge_circle.toml (a circle wider than its window, which the clamp holds at the middle)
-/// settles in 192 passes under this cap.
+/// settles in 192 passes under this cap. The test is sufficient, not necessary: 110 circles of
+/// r = 0.5 m in a 10 × 10 m window cover 86.4 % of it, yet more than its hexagonal rows hold
+/// (105), and still take kMaxInitialSeparationPasses (0.14 s).
 inline constexpr int kMaxJammedSeparationPasses = 1024;
 /// The initial separation stops once no circle moves by more than this times the window's
 /// larger side in a pass: 64 ulps of a coordinate there, rounding and nothing more.
