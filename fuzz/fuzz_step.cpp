@@ -7,7 +7,8 @@
 // - the runs are bit-identical whatever the thread count (the same state hash after every
 //   step, and the same step at which a state goes non-finite, if one does: RunError is the
 //   documented answer to that, exit code 3);
-// - with the window's walls on, every moving circle's centre stays inside the window.
+// - with the window's walls on, every moving circle's centre stays inside the window;
+// - static circles never move, bit for bit.
 // Anything else escaping, a sanitizer report, a hang or a broken promise (abort) is a finding.
 #include <algorithm>
 #include <cstddef>
@@ -15,6 +16,7 @@
 #include <cstdlib>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <verletbox/errors.h>
 #include <verletbox/scene_load.h>
@@ -57,6 +59,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (scene.pendulum || scene.particles.empty() || scene.particles.size() > kMaxFuzzParticles) return 0;
     const bool walls = scene.collisions && scene.collisions->window;
     vbx::World one(scene, 1), two(scene, 2);
+    std::vector<double> pinned; // the static circles' centres, as the scene placed them
+    for (const vbx::ParticleDef& p : scene.particles)
+        if (p.fixed) pinned.insert(pinned.end(), {p.position.x, p.position.y});
+    auto static_circles_stayed = [&] {
+        const auto x = one.positions();
+        for (std::size_t i = 0, k = 0; i < one.size(); ++i) {
+            if (!one.fixed()[i]) continue;
+            if (!(x[2 * i] == pinned[k] && x[2 * i + 1] == pinned[k + 1])) return false;
+            k += 2;
+        }
+        return true;
+    };
     const std::int64_t steps = std::min<std::int64_t>(scene.steps(), kMaxFuzzSteps);
     for (std::int64_t k = 0; k < steps; ++k) {
         bool failed_one = false, failed_two = false;
@@ -74,6 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (failed_one) return 0;
         if (one.state_hash() != two.state_hash()) std::abort(); // a thread count changed the state
         if (walls && !inside_window(scene, one)) std::abort();
+        if (!static_circles_stayed()) std::abort();
     }
     return 0;
 }
