@@ -7,7 +7,7 @@
 // - the runs are bit-identical whatever the thread count (the same state hash after every
 //   step, and the same step at which a state goes non-finite, if one does: RunError is the
 //   documented answer to that, exit code 3);
-// - with the window's walls on, every moving circle's centre stays inside the window;
+// - with the window's walls on, every moving circle ends each step inside the window;
 // - static circles never move, bit for bit.
 // Anything else escaping, a sanitizer report, a hang or a broken promise (abort) is a finding.
 #include <algorithm>
@@ -33,14 +33,19 @@ namespace {
 constexpr std::size_t kMaxFuzzParticles = 64;
 constexpr std::int64_t kMaxFuzzSteps = 32;
 
-// The centres of the circles that move are inside [0, width] × [0, height]: the clamp keeps a
-// centre within [r, size - r], or at the middle of a window narrower than the circle.
+// Every circle that moves ends each step inside the window: its centre within [r, size − r] on
+// each axis, or at the middle of an axis narrower than the circle (the clamp's rule). The clamp
+// computes those bounds as these comparisons do, so the test is exact.
 bool inside_window(const vbx::Scene& s, const vbx::World& w) {
     const auto x = w.positions();
+    const auto r = w.radii();
     const auto fixed = w.fixed();
+    auto on_axis = [](double c, double radius, double size) {
+        return 2.0 * radius > size ? c == 0.5 * size : c >= radius && c <= size - radius;
+    };
     for (std::size_t i = 0; i < w.size(); ++i) {
         if (fixed[i]) continue; // static circles stay where the scene put them
-        if (!(x[2 * i] >= 0.0 && x[2 * i] <= s.width && x[2 * i + 1] >= 0.0 && x[2 * i + 1] <= s.height)) return false;
+        if (!on_axis(x[2 * i], r[i], s.width) || !on_axis(x[2 * i + 1], r[i], s.height)) return false;
     }
     return true;
 }

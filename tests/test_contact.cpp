@@ -402,6 +402,40 @@ TEST(Contacts, ElasticPileNeverGainsEnergy) {
     expect_never_gains_energy(warm_started(s), "pile_5k with restitution 1, warm-started");
 }
 
+// Bounces and friction move positions in the velocity pass (a bounce off a wall mirrors the depth
+// it was predicted to reach; friction takes back the slide of the speed it removed); every
+// circle must still end each step inside the window, centre within [r, size - r], as the clamp
+// left it. Two ways out before: in a column 3.2 m wide, balls 3 m across with e = 1 bounced
+// off one wall by more than the 0.2 m of room to the other and ended 1.7 m past it (found by
+// fuzz_step); in pile_5k with e = 0.5 and μ = 0.3, 8,141 circle-steps of 1.5 s ended past a
+// wall, by up to 2.8 mm, after friction's slides at the pairs. The bound is exact: the clamp
+// writes r and size - r themselves.
+TEST(Contacts, BouncesAndFrictionKeepCirclesInsideTheWindow) {
+    const Scene column = load_scene_string( // fuzz_step's finding, cleaned: two columns of 20 jammed into one
+        "[world]\nwidth = 3.2\nheight = 40.0\n[time]\nfps = 60\nsubsteps = 8\nduration = 1.0\n"
+        "[[particles]]\nkind = 'grid'\norigin = [0.6, 0.7]\nspacing = [1.4, 1.2]\ncount = [2, 20]\njitter = 0.05\n"
+        "seed = 1\nradius = 1.5\nrestitution = 1.0\n[forces.gravity]\ng = [0.0, -10.0]\n[collisions]\n",
+        "column.toml");
+    Scene rough = shipped("pile_5k.toml");
+    for (ParticleDef& p : rough.particles) p.restitution = 0.5, p.friction = 0.3;
+    rough.collisions->wall_restitution = 0.5;
+    rough.collisions->wall_friction = 0.3;
+    rough.collisions->restitution_threshold = 0.5;
+    for (const auto& [s, seconds] : {std::pair{column, 1.0}, std::pair{rough, 1.5}}) {
+        World w(s);
+        std::int64_t outside = 0;
+        for (std::int64_t k = 0; k < std::llround(seconds / s.h); ++k) {
+            w.step();
+            const auto x = w.positions();
+            const auto r = w.radii();
+            for (std::size_t i = 0; i < w.size(); ++i)
+                outside += !(x[2 * i] >= r[i] && x[2 * i] <= s.width - r[i] && x[2 * i + 1] >= r[i] &&
+                             x[2 * i + 1] <= s.height - r[i]);
+        }
+        EXPECT_EQ(outside, 0) << s.source << ": circle-steps that ended past a wall";
+    }
+}
+
 // A pile that starts at rest, over its 10 s: the kinetic energy a circle, mean of the frames of
 // the last second, and the largest distance any circle moved from its start.
 struct RestFigures {

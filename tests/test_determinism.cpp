@@ -50,9 +50,9 @@ const Case kCases[] = {
     {"pendulum_90", "pendulum_90.toml", 0.0, nullptr, "ddbf0d4c06a1059d"},
     {"hard_same_point", "hard_same_point.toml", 2.0, nullptr, "73f76a8a06df0224"},
     {"hourglass", "hourglass.toml", 2.0, nullptr, "0a572c1744791649"},
-    {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "667602a72a396868"},
+    {"pile_5k_rough", "pile_5k.toml", 1.5, rough, "88c89126c71fc71c"},
     {"pile_5k_warm", "pile_5k.toml", 1.5, warm, "a803675f9dc287e9"},
-    {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "a1ec64a1a9c4b28d"},
+    {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "c4c85a9a21f9cc7b"},
     // Warm-started on a hard case (500 circles from one point) and among static circles.
     {"hard_same_point_warm", "hard_same_point.toml", 1.0, warm, "7d7012064947a29c"},
     {"hourglass_warm", "hourglass.toml", 2.0, warm, "e64b09ce3cdfe001"},

@@ -541,7 +541,7 @@ TEST_F(Safety, FuzzFindingEmptyDataChunkDecodes) {
 // never a crash or a hang (this suite also runs under ASan + UBSan; a million circles on a tall
 // lattice once took check's overlap count O(N^1.5) pair tests, past libFuzzer's 30 s).
 TEST_F(Safety, EveryFuzzFindingIsHandled) {
-    int scenes = 0, pngs = 0;
+    int scenes = 0, steps = 0, pngs = 0;
     for (const auto& e : fs::directory_iterator(std::string(VERLETBOX_SOURCE_DIR) + "/fuzz/regressions")) {
         const std::string name = e.path().filename().string(), path = e.path().string();
         if (name.rfind("fuzz_scene-", 0) == 0) {
@@ -551,6 +551,10 @@ TEST_F(Safety, EveryFuzzFindingIsHandled) {
                 EXPECT_NE(r.out.find(path + ":"), std::string::npos) << r.out; // located
             }
             ++scenes;
+        } else if (name.rfind("fuzz_step-", 0) == 0) { // the engine's findings: a run, or a run that went bad
+            const Result r = run("run " + path + " -q --duration 0.1");
+            EXPECT_TRUE(r.code == 0 || r.code == 3) << name << ": " << r.out;
+            ++steps;
         } else if (name.rfind("fuzz_png-", 0) == 0) {
             const Result r = run("diff " + path + " " + path);
             EXPECT_TRUE(r.code == 0 || r.code == 2) << name << ": " << r.out;
@@ -558,6 +562,7 @@ TEST_F(Safety, EveryFuzzFindingIsHandled) {
         }
     }
     EXPECT_GE(scenes, 3);
+    EXPECT_GE(steps, 1);
     EXPECT_GE(pngs, 2);
 }
 

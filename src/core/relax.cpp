@@ -140,16 +140,7 @@ inline void clamp_range(Body* body, std::uint8_t* touching, std::size_t begin, s
         Body& c = body[k];
         touching[k] = 0;
         if (c.w <= 0.0) continue; // static circles never move
-        if (2.0 * c.r > width || 2.0 * c.r > height) [[unlikely]] {
-            c.x = 2.0 * c.r > width ? 0.5 * width : std::clamp(c.x, c.r, width - c.r);
-            c.y = 2.0 * c.r > height ? 0.5 * height : std::clamp(c.y, c.r, height - c.r);
-        } else {
-            const double hi_x = width - c.r, hi_y = height - c.r;
-            c.x = c.x > c.r ? c.x : c.r;
-            c.y = c.y > c.r ? c.y : c.r;
-            c.x = c.x < hi_x ? c.x : hi_x;
-            c.y = c.y < hi_y ? c.y : hi_y;
-        }
+        keep_in_window(c, width, height);
         touching[k] = touches_wall(c, width, height, kContactTolerance);
     }
 }

@@ -5,6 +5,7 @@
 // with shares s₁ + s₂ = 1 (½ each by default, by inverse mass as an option, 0 for a static
 // circle). The slide writes c₁ = c₁ - 0.5δû; with its own δ < 0 that pulls the circles
 // together, against its "desloca no sentido contrário".
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -63,6 +64,21 @@ struct RelaxBodies {
     std::vector<std::uint8_t> touching_wall;
     std::size_t size() const { return body.size(); }
 };
+
+/// Circle c kept inside [0, width] × [0, height]: its centre clamped to [r, size − r] on each
+/// axis, or held at the middle of an axis narrower than the circle (clamp_to_window, one circle).
+inline void keep_in_window(Body& c, double width, double height) {
+    if (2.0 * c.r > width || 2.0 * c.r > height) [[unlikely]] {
+        c.x = 2.0 * c.r > width ? 0.5 * width : std::clamp(c.x, c.r, width - c.r);
+        c.y = 2.0 * c.r > height ? 0.5 * height : std::clamp(c.y, c.r, height - c.r);
+        return;
+    }
+    const double hi_x = width - c.r, hi_y = height - c.r;
+    c.x = c.x > c.r ? c.x : c.r;
+    c.y = c.y > c.r ? c.y : c.r;
+    c.x = c.x < hi_x ? c.x : hi_x;
+    c.y = c.y < hi_y ? c.y : hi_y;
+}
 
 /// A circle within the contact tolerance of a wall: one of its gaps to the window's four walls
 /// below r·kContactTolerance, each computed as the velocity pass's walls compute it.
