@@ -274,9 +274,9 @@ bool circle_walls(RelaxBodies& b, std::vector<Motion>& m, const ContactParams& p
     met |= contact_wall<kMaterial>(c, m[k], b.height - c.r - c.y, before[3], 0.0, -1.0, e, mu, p.threshold, h);
     // A bounce's mirrored position, or a slide that friction took back (here or at a pair, before
     // the second wall pass), never leaves the window: in a window little wider than the circle,
-    // the depth mirrored off one wall can be more than the room to the other (a ball 3 m across in
-    // a 3.2 m column ended 1.7 m past the far wall). It stops at that wall, which keeps the
-    // bounce's energy at most what it was. A circle inside the window is left as it is.
+    // the depth mirrored off one wall can be more than the room to the other (a ball 3 m across
+    // in a 3.2 m column ended 1.7 m past the far wall). It stops at that wall, as the clamp stops
+    // a push, and ends the step inside the window. A circle inside is left as it is.
     if constexpr (kMaterial)
         if (met) keep_in_window(c, b.width, b.height);
     return met;
