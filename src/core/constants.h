@@ -45,6 +45,8 @@ inline constexpr int kMaxInitialImpulseSweeps = 10000;
 /// speed (positions and previous positions move together). A scene that still overlaps after
 /// these is denser than its window allows (`check` says so); its run goes on from there.
 inline constexpr int kMaxInitialSeparationPasses = 20000;
+/// Densest packing of equal circles in the plane (hexagonal, Thue's theorem): π/(2√3) of the area.
+inline constexpr double kHexagonalPacking = 0.9068996821171089;
 /// The passes' cap for moving circles that cannot fit in their window at all: more circle area
 /// than window, or, all of one radius, more than the densest packing of equal circles,
 /// π/(2√3) ≈ 90.7 % of it (Thue's theorem). No number of passes separates those; they only move

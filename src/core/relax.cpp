@@ -270,7 +270,7 @@ bool moving_circles_cannot_fit(std::span<const double> radius, std::span<const s
         if (r0 < 0.0) r0 = radius[i];
         equal = equal && radius[i] == r0;
     }
-    const double densest = equal ? std::numbers::pi / (2.0 * std::sqrt(3.0)) : 1.0;
+    const double densest = equal ? kHexagonalPacking : 1.0;
     return area > densest * width * height;
 }
 

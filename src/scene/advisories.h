@@ -10,9 +10,6 @@
 
 namespace vbx {
 
-/// Densest packing of equal circles in the plane (hexagonal): π/(2√3).
-inline constexpr double kHexagonalPacking = 0.9068996821171089;
-
 /// Circle pairs overlapping at t = 0 (pairs of two static circles left out) and the deepest.
 struct InitialOverlaps {
     std::size_t pairs = 0;
