@@ -257,12 +257,11 @@ std::vector<Advisory> advisories(const Scene& s) {
                      "overlaps at t = 0: {}{} pair(s), the worst particles {} and {} by {:.3g} m ({:.0f} % of the "
                      "smaller radius); {}",
                      o.complete ? "" : "at least ", o.pairs, o.a, o.b, o.worst, 100.0 * o.worst_fraction,
-                     !velocity ? "response = \"positions\" turns each push into outward speed (energy)"
-                     : jammed  ? fmt::format("they are pushed apart before the first step as positions only, at no "
-                                              "speed, for at most {} passes, as they cannot all fit",
-                                             kMaxJammedSeparationPasses)
-                               : std::string("they are pushed apart before the first step as positions only, at no "
-                                              "speed")),
+                     velocity ? "they are pushed apart before the first step as positions only, at no speed" +
+                                    (jammed ? fmt::format(", for at most {} passes, as they cannot all fit",
+                                                          kMaxJammedSeparationPasses)
+                                            : std::string())
+                              : std::string("response = \"positions\" turns each push into outward speed (energy)")),
                  true});
         }
     }
