@@ -292,7 +292,11 @@ TEST_F(Report, IndexEmbedsRealPlotsAndIsStamped) {
         ++images;
     }
     EXPECT_EQ(images, 5 * 2 + 1 + 2 + 5 + 2); // work-precision, Verlet start, stability, energy, collisions
-    EXPECT_NE(md.find("| compiler | g++"), std::string::npos);
+#if defined(__clang__)
+    EXPECT_NE(md.find("| compiler | clang "), std::string::npos); // the compiler that built this test
+#else
+    EXPECT_NE(md.find("| compiler | g++ "), std::string::npos);
+#endif
     EXPECT_NE(md.find("| commit | `"), std::string::npos);
     for (const auto& e : fs::directory_iterator(dir_ / "plots"))
         EXPECT_EQ(e.path().filename().string().front() == '.', false) << "left behind: " << e.path();
@@ -337,7 +341,8 @@ TEST_F(Report, EveryPlotShowsItsSeriesInsideThePlotArea) {
         ASSERT_EQ(areas.size(), commands.size()) << name << ": one plot area per plot command";
         split += commands.size() > 1;
         for (std::size_t k = 0; k < commands.size(); ++k) {
-            const auto [x0, x1, y0, y1] = areas[k];
+            // Not a structured binding: a lambda cannot capture one before clang 16.
+            const double x0 = areas[k][0], x1 = areas[k][1], y0 = areas[k][2], y1 = areas[k][3];
             auto pixels_of = [&](const std::uint8_t* c) {
                 int pixels = 0;
                 for (int y = h - static_cast<int>(y1) + 2; y < h - static_cast<int>(y0) - 2; ++y)

@@ -324,7 +324,8 @@ void Solver::scatter_with_velocities() {
     parallel_chunks(bodies_.size(), [&](std::size_t begin, std::size_t end) {
         bool any = false; // check_finite's test, on every centre as it is written
         for (std::size_t k = begin; k < end; ++k) {
-            any |= is_runaway(bodies_.body[k].x) | is_runaway(bodies_.body[k].y);
+            any |= is_runaway(bodies_.body[k].x); // no branch: |=, not ||
+            any |= is_runaway(bodies_.body[k].y);
             const std::size_t i = slot_[k];
             const Body& b = bodies_.body[k];
             const Motion& v = motion_[k];

@@ -53,7 +53,9 @@ std::string ReportFolder::plot_panels(const std::string& name, const std::string
                                       const std::vector<std::string>& panels) const {
     const std::string png = "plots/" + name + ".png", temp = png + ".part";
     const bool multi = panels.size() > 1;
-    const auto [cols, rows] = panel_layout(panels.size());
+    // Not a structured binding: a lambda cannot capture one before clang 16 (Debian 12 has 14).
+    const std::pair<int, int> layout = panel_layout(panels.size());
+    const int cols = layout.first, rows = layout.second;
     auto script_for = [&](const std::string& output) {
         // Ten series colours, each with its own dash pattern where colours repeat, so that
         // series on top of each other stay apart. After each plot (each panel of a multiplot),
