@@ -51,6 +51,44 @@ TEST_F(Cli, SummaryJsonAndDurationOverride) {
     EXPECT_NE(j.find("\"period_exact\": 2.367841947"), std::string::npos) << j;
 }
 
+// A separation that stops at its cap is told before the first step, and the summary says so: 400
+// circles of r = 0.5 m placed in a 2 × 2 m box of a 12 × 12 m window cannot fit (1,024 passes),
+// and the steps then push the overlaps left apart as speed (energy from 0 J, the warning's
+// claim); a 10 × 10 lattice placed 10 % into itself with room around it separates, starts at
+// rest and stays there (no warning, the kinetic energy rounding's alone).
+TEST_F(Cli, SeparationStoppedAtItsCapIsTold) {
+    auto write_scene = [&](const std::string& name, const std::string& world, const std::string& particles) {
+        const fs::path p = dir_ / name;
+        std::ofstream(p) << "name = 'jam'\n[world]\n"
+                         << world << "\n[time]\nfps = 60\nsubsteps = 8\nduration = 0.1\n[[particles]]\n"
+                         << particles << "\nradius = 0.5\n[collisions]\n";
+        return p.string();
+    };
+    const std::string jammed =
+        write_scene("jammed.toml", "width = 12.0\nheight = 12.0",
+                    "kind = 'random'\ncount = 400\nseed = 3\nmin = [5.0, 5.0]\nmax = [7.0, 7.0]");
+    Result r = run("run " + jammed + " --quiet --summary-json -");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("warning: the separation before the first step stopped at its cap of 1024 passes with "),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("\"separation_passes\": 1024,\n  \"separation_stopped_at_cap\": true"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("\"energy_initial\": 0,"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("\"energy_final\": 0,"), std::string::npos) << r.out; // speed from the push
+
+    const std::string fits =
+        write_scene("fits.toml", "width = 40.0\nheight = 40.0",
+                    "kind = 'grid'\norigin = [15.0, 15.0]\nspacing = [0.9, 0.9]\ncount = [10, 10]");
+    r = run("run " + fits + " --quiet --summary-json -");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(r.out.find("stopped at its cap"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"separation_stopped_at_cap\": false"), std::string::npos) << r.out;
+    const std::size_t at = r.out.find("\"kinetic_energy\": ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    EXPECT_LT(std::stod(r.out.substr(at + 18)), 1e-9) << r.out; // 100 circles of 1 kg: < 5 µm/s each
+}
+
 TEST_F(Cli, PendulumCsvHeader) {
     const fs::path csv = dir_ / "p.csv";
     ASSERT_EQ(

@@ -182,6 +182,8 @@ TEST(HardCases, JamThatCannotFitStopsSeparatingAtItsCap) {
                                "kind = 'random'\ncount = 400\nseed = 3\nmin = [5.0, 5.0]\nmax = [7.0, 7.0]");
     const Solver stuck(jammed, 1);
     EXPECT_EQ(stuck.separation_passes(), kMaxJammedSeparationPasses);
+    EXPECT_EQ(stuck.initial_separation().cap, kMaxJammedSeparationPasses);
+    EXPECT_TRUE(stuck.initial_separation().stopped_at_cap);
     double lo = 12.0, hi = 0.0;
     for (std::size_t i = 0; i < 2 * stuck.size(); ++i)
         lo = std::min(lo, stuck.positions()[i]), hi = std::max(hi, stuck.positions()[i]);
@@ -193,6 +195,8 @@ TEST(HardCases, JamThatCannotFitStopsSeparatingAtItsCap) {
     const Solver spread(fits, 1);
     EXPECT_GT(spread.separation_passes(), kMaxJammedSeparationPasses) << "passes: " << spread.separation_passes();
     EXPECT_LT(spread.separation_passes(), kMaxInitialSeparationPasses); // it settles
+    EXPECT_EQ(spread.initial_separation().cap, kMaxInitialSeparationPasses);
+    EXPECT_FALSE(spread.initial_separation().stopped_at_cap);
 
     // `check` and `run` say which of the two a scene is.
     auto says_capped = [](const Scene& s) {

@@ -20,6 +20,16 @@ struct OverlapStats {
     double max_overlap_fraction = 0.0, mean_overlap_fraction = 0.0; // overlap / min(r₁, r₂)
 };
 
+/// The separation of circles placed overlapping, before the first step (docs/physics.md
+/// "Contacts"): pushes as positions only, until no pass moves a circle by more than rounding
+/// or the cap is reached. Stopped at the cap, the overlaps left are pushed apart by the steps,
+/// and that push can become speed: energy the scene did not start with.
+struct InitialSeparation {
+    int passes = 0;              // passes taken (0 without collisions or overlaps to separate)
+    int cap = 0;                 // passes allowed: 20,000, or 1,024 for circles that cannot fit
+    bool stopped_at_cap = false; // the last pass still moved some circle
+};
+
 class Solver;
 
 class World {
@@ -57,6 +67,8 @@ public:
     double potential_energy() const; // J: gravity and springs (wind and drag have none)
     /// Overlaps and contacts of the current state (all zero without collisions).
     OverlapStats overlap_stats() const;
+    /// How the separation of circles placed overlapping went, before the first step.
+    InitialSeparation initial_separation() const;
     /// FNV-1a over the raw bits of positions and velocities at the current time, 16 hex digits.
     std::string state_hash() const;
 

@@ -145,6 +145,20 @@ def test_views_and_copies(scene_path):
 
 # A world made in code, without TOML, through WorldDef: a ball falls g t²/2 (velocity Verlet is
 # exact on constant acceleration; h = 1/64 keeps every number a short binary fraction).
+# The separation before the first step, as the CLI's summary reports it: 400 circles that cannot
+# fit in their window stop at the cap of 1,024 passes.
+def test_initial_separation_equals_the_cli(cli, tmp_path):
+    path = tmp_path / "jam.toml"
+    path.write_text("name = 'jam'\n[world]\nwidth = 12.0\nheight = 12.0\n[time]\nfps = 60\nsubsteps = 8\n"
+                    "duration = 0.05\n[[particles]]\nkind = 'random'\ncount = 400\nseed = 3\nmin = [5.0, 5.0]\n"
+                    "max = [7.0, 7.0]\nradius = 0.5\n[collisions]\n")
+    sep = vb.World(vb.load_scene(str(path))).initial_separation()
+    summary = json.loads(cli("run", path, "--summary-json", "-", "--quiet").stdout)
+    assert sep == {"passes": 1024, "cap": 1024, "stopped_at_cap": True}
+    assert summary["separation_passes"] == sep["passes"]
+    assert summary["separation_stopped_at_cap"] is True
+
+
 def test_world_from_arrays_follows_the_closed_form():
     d = vb.WorldDef()
     d.width, d.height, d.h = 10.0, 10.0, 1.0 / 64

@@ -364,6 +364,7 @@ int run(RunArgs args) {
         return kExitScene;
     }
     options.stop = &g_stop;
+    options.warn = [&](const std::string& text) { fmt::print(stderr, "{}: warning: {}\n", args.scene, text); };
     // Opened now: an unwritable place fails before the first step, not after the run.
     std::unique_ptr<vbx::AtomicFile> summary_file;
     if (!args.summary_json.empty() && args.summary_json != "-")

@@ -96,8 +96,9 @@ void Solver::separate_initial_overlaps() {
     const bool grid = collisions_->broad_phase == BroadPhase::grid;
     const bool jammed = collisions_->window && moving_circles_cannot_fit(radius_, fixed_, width_, height_);
     const int max_passes = jammed ? kMaxJammedSeparationPasses : kMaxInitialSeparationPasses;
+    separation_.cap = max_passes;
     for (int pass = 0; pass < max_passes; ++pass) {
-        separation_passes_ = pass + 1;
+        separation_.passes = pass + 1;
         if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
         gather(grid ? grid_.order().data() : nullptr);
         const std::vector<Body> before = bodies_.body;
@@ -117,6 +118,7 @@ void Solver::separate_initial_overlaps() {
             state_.x[2 * i + 1] = bodies_.body[k].y;
         }
     }
+    separation_.stopped_at_cap = true; // every pass moved some circle by more than rounding
 }
 
 Solver::~Solver() = default;

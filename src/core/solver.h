@@ -51,7 +51,8 @@ public:
     std::span<const double> radii() const { return by_id_.radius; }
     std::span<const std::uint8_t> fixed() const { return by_id_.fixed; }
     /// Passes the initial separation of overlapping circles took (0 without collisions).
-    int separation_passes() const { return separation_passes_; }
+    int separation_passes() const { return separation_.passes; }
+    const InitialSeparation& initial_separation() const { return separation_; }
     /// How many times the arrays have taken the grid's order (renumber()).
     std::uint64_t renumbers() const { return renumbers_; }
 
@@ -147,7 +148,7 @@ private:
 
     std::optional<CollisionDef> collisions_;
     double width_, height_, max_diameter_ = 0.0;
-    int separation_passes_ = 0;
+    InitialSeparation separation_;
     std::unique_ptr<ThreadPool> pool_;
     UniformGrid grid_;
     static constexpr std::uint64_t kNoSort = ~std::uint64_t{0};

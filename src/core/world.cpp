@@ -89,6 +89,7 @@ std::span<const std::uint8_t> World::fixed() const { return solver_->fixed(); }
 double World::kinetic_energy() const { return solver_->kinetic_energy(); }
 double World::potential_energy() const { return solver_->potential_energy(); }
 OverlapStats World::overlap_stats() const { return solver_->overlap_stats(); }
+InitialSeparation World::initial_separation() const { return solver_->initial_separation(); }
 std::string World::state_hash() const { return solver_->state_hash(); }
 void World::acceleration(double t, std::span<const double> x, std::span<const double> v, std::span<double> a) const {
     solver_->acceleration_by_id(t, x, v, a);

@@ -312,6 +312,18 @@ PYBIND11_MODULE(_core, m) {
         .def("kinetic_energy", [](const PyWorld& w) { return w.world.kinetic_energy(); })
         .def("potential_energy", [](const PyWorld& w) { return w.world.potential_energy(); })
         .def("overlap_stats", [](const PyWorld& w) { return overlap_dict(w.world.overlap_stats()); })
+        .def(
+            "initial_separation",
+            [](const PyWorld& w) {
+                const InitialSeparation s = w.world.initial_separation();
+                py::dict d;
+                d["passes"] = s.passes;
+                d["cap"] = s.cap;
+                d["stopped_at_cap"] = s.stopped_at_cap;
+                return d;
+            },
+            "How the separation of circles placed overlapping went before the first step: passes, cap, "
+            "stopped_at_cap")
         .def("state_hash", [](const PyWorld& w) { return w.world.state_hash(); })
         .def_property_readonly("scene", [](const PyWorld& w) { return std::make_shared<Scene>(*w.scene); });
 

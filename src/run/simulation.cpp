@@ -145,9 +145,26 @@ std::int64_t total_steps(const Scene& s, const RunOptions& o) {
     return o.duration ? std::max<std::int64_t>(1, steps_for_time(s, *o.duration, "duration", true)) : s.steps();
 }
 
+} // namespace
+
+std::string separation_warning(const World& world) {
+    const InitialSeparation sep = world.initial_separation();
+    if (!sep.stopped_at_cap) return {};
+    const OverlapStats o = world.overlap_stats();
+    return fmt::format("the separation before the first step stopped at its cap of {} passes with {} pair(s) still "
+                       "overlapping, by up to {:.3g} m ({:.3g} % of the smaller radius): the steps push them apart, "
+                       "and that push can become speed the scene did not start with",
+                       sep.cap, o.overlapping, o.max_overlap, 100.0 * o.max_overlap_fraction);
+}
+
+namespace {
+
 RunSummary run_world(const Scene& s, const RunOptions& o) {
     RunSummary r;
     World world(s, o.threads);
+    if (s.collisions) r.separation = world.initial_separation();
+    if (o.warn)
+        if (const std::string w = separation_warning(world); !w.empty()) o.warn(w);
     const std::int64_t total = total_steps(s, o);
     std::unique_ptr<AtomicFile> csv;
     auto write_frame = [&] {
@@ -343,6 +360,9 @@ std::string summary_json(const RunSummary& r) {
                            json_number(o.max_overlap_fraction), json_number(o.mean_overlap_fraction));
         out += fmt::format("  \"overlapping_pairs\": {},\n  \"contacts\": {}", o.overlapping, o.contacts);
     }
+    if (r.separation)
+        out += fmt::format(",\n  \"separation_passes\": {},\n  \"separation_stopped_at_cap\": {}", r.separation->passes,
+                           r.separation->stopped_at_cap ? "true" : "false");
     if (r.timing) {
         const RenderTiming& t = *r.timing;
         out += fmt::format(",\n  \"frames_written\": {},\n  \"gl\": \"{}\",\n", r.frames_written, r.gl_description);

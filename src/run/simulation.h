@@ -3,6 +3,7 @@
 // written per frame and a summary at the end. Shared by the CLI, the tests and the benchmarks.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ struct RunOptions {
     unsigned encode_threads = 2;             // PNG workers
     const std::atomic<bool>* stop = nullptr; // once true: finish the frame in hand, then stop
     GlBackend gl = default_gl_backend();     // where frames get their OpenGL context
+    /// Told, before the first step, what the run cannot promise (separation_warning); the CLI
+    /// prints it. Empty: not told.
+    std::function<void(const std::string&)> warn;
 };
 
 /// Where a rendered run's time went, s (encode is summed over the PNG workers).
@@ -52,14 +56,19 @@ struct RunSummary {
     std::int64_t force_evaluations = 0;
     double wall_seconds = 0.0;
     std::optional<PendulumResult> pendulum;
-    std::optional<OverlapStats> overlaps;    // scenes with collisions: at the end of the run
-    double kinetic_energy = 0.0;             // J, at the end
-    double kinetic_energy_last_s_mean = 0.0; // J, mean over the frames of the last kSettleWindow
-    std::int64_t frames_written = 0;         // rendered frames (PNG files or video frames)
-    std::optional<RenderTiming> timing;      // when frames were rendered
-    std::string gl_description;              // which GL drew them
-    bool interrupted = false;                // stopped early by RunOptions::stop
+    std::optional<OverlapStats> overlaps;        // scenes with collisions: at the end of the run
+    std::optional<InitialSeparation> separation; // scenes with collisions: before the first step
+    double kinetic_energy = 0.0;                 // J, at the end
+    double kinetic_energy_last_s_mean = 0.0;     // J, mean over the frames of the last kSettleWindow
+    std::int64_t frames_written = 0;             // rendered frames (PNG files or video frames)
+    std::optional<RenderTiming> timing;          // when frames were rendered
+    std::string gl_description;                  // which GL drew them
+    bool interrupted = false;                    // stopped early by RunOptions::stop
 };
+
+/// For a world whose initial separation stopped at its cap with circles still overlapping: what
+/// is left and what the steps make of it (a warning's text). Empty when it settled.
+std::string separation_warning(const World& world);
 
 /// Run the scene to its end (or until options.stop). Throws RunError on non-finite state,
 /// std::runtime_error on I/O or GL failure.
