@@ -210,6 +210,29 @@ TEST(HardCases, JamThatCannotFitStopsSeparatingAtItsCap) {
     EXPECT_FALSE(says_capped(fits));
 }
 
+// A jam that fits but spreads slowly: a 64 × 64 lattice of r = 0.5 m placed 10 % into itself,
+// with room around it, was still spreading after the 20,000 plain passes (measured: every pass
+// moved some circle). With the over-relaxed tail after kSeparationPlainPasses it settles before
+// the cap, with under 1e-9 m of its 0.1 m overlaps left (measured 5e-11; plain passes that
+// settle a 40 × 40 lattice leave 5e-10), and it starts at rest and stays there: no push is left
+// over for the steps to turn into speed.
+TEST(HardCases, SlowJamSettlesWithTheOverRelaxedTail) {
+    const Scene s = load_scene_string("name = 'slow'\n[world]\nwidth = 120.0\nheight = 120.0\n[time]\nfps = 60\n"
+                                      "substeps = 8\nduration = 0.25\n[[particles]]\nkind = 'grid'\n"
+                                      "origin = [30.0, 30.0]\nspacing = [0.9, 0.9]\ncount = [64, 64]\nradius = 0.5\n"
+                                      "[collisions]\n",
+                                      "slow");
+    World world(s, 2);
+    const InitialSeparation sep = world.initial_separation();
+    EXPECT_FALSE(sep.stopped_at_cap) << "passes: " << sep.passes;
+    EXPECT_GT(sep.passes, kSeparationPlainPasses); // the tail ran
+    EXPECT_LT(world.overlap_stats().max_overlap, 1e-9);
+    EXPECT_EQ(world.kinetic_energy(), 0.0);
+    world.step(s.steps());
+    EXPECT_LT(world.kinetic_energy(), 1e-12) << "4,096 circles of 1 kg: under 0.02 µm/s each";
+    EXPECT_LT(world.overlap_stats().max_overlap, 1e-9);
+}
+
 // The solver renumbers its arrays into grid order every few sorts (Solver::renumber). That must
 // change no bit of anything a user sees: a solver that renumbers at every sort is compared with
 // one that never does, at every frame, on pile_400 made to use every per-circle input (springs

@@ -53,13 +53,31 @@ inline constexpr double kHexagonalPacking = 0.9068996821171089;
 /// the jam about. 20,000 circles of r = 0.5 m in a 60 × 60 m window (436 % of it) moved some
 /// circle by more than 2.5 m in every pass sampled of the 20,000, 155 s before the first step
 /// (4.6 s with this cap); a feasible jam, 100,000 circles placed 10 % into each other with room
-/// around them, was still spreading out after all 20,000, so the passes alone cannot tell the
-/// two apart, and the area can.
+/// around them, was still spreading out after 20,000 plain passes (it settles in 7,999 with the
+/// over-relaxed tail, kSeparationPlainPasses), so the passes alone cannot tell the two apart,
+/// and the area can.
 /// hard_huge_circle.toml (a circle wider than its window, which the clamp holds at the middle)
 /// settles in 192 passes under this cap. The test is sufficient, not necessary: 110 circles of
 /// r = 0.5 m in a 10 × 10 m window cover 86.4 % of it, yet more than its hexagonal rows hold
 /// (105), and still take kMaxInitialSeparationPasses (0.14 s).
 inline constexpr int kMaxJammedSeparationPasses = 1024;
+/// The initial separation's plain passes, before it over-relaxes: a jam still spreading after
+/// these gets each push kSeparationOverRelaxation times its overlap. Gauss–Seidel spreads a
+/// jam's overlap as diffusion does, in passes that grow with the square of its width; pushing
+/// past the overlap (successive over-relaxation, ω near 2 as Young's ω = 2/(1 + sin(π/n)) for
+/// an n × n grid) spreads it in passes that grow with the width. Lattices of r = 0.5 m placed
+/// 10 % into themselves, with room around them: 40 × 40 settled in 7,128 plain passes and
+/// 4,198 with the over-relaxed tail; 64 × 64 and 150 × 150 were still spreading at the cap of
+/// 20,000 plain passes and settle in 4,828 and 4,781; 316 × 316 (about 100,000 circles) in
+/// 7,999 (49 s on 2 threads, where 20,000 plain passes took 2–3 minutes and left overlap).
+/// Plain passes come first because an over-relaxed push leaves a pair apart by up to (ω − 1)
+/// times its overlap where a plain one leaves it touching; by 4,096 passes the overlap left is
+/// what the slow spread holds, not what was placed. 4,096 is above every shipped scene's count
+/// (hard_same_point's 500 circles at one point take 2,656), so no shipped scene changes.
+inline constexpr int kSeparationPlainPasses = 4096;
+/// ω of the over-relaxed passes (see kSeparationPlainPasses): 1.9 and 1.95 settled the lattices
+/// above alike (6,132 and 4,458 passes for 80 × 80; 1.5 took 19,221, 1.8 9,028).
+inline constexpr double kSeparationOverRelaxation = 1.9;
 /// The initial separation stops once no circle moves by more than this times the window's
 /// larger side in a pass: 64 ulps of a coordinate there, rounding and nothing more.
 inline constexpr double kInitialSeparationSettled = 64.0 * std::numeric_limits<double>::epsilon();

@@ -94,6 +94,7 @@ inline void apply_pair(RelaxBodies& b, Body& p, double& x, double& y, Body& q, d
 inline void push_pair(RelaxBodies& b, std::size_t i, std::size_t j) {
     double dx, dy, f;
     if (!correction(b, i, j, dx, dy, f)) return;
+    f *= b.omega; // the over-relaxation (RelaxBodies::omega); ω = 1 gives the same bits
     Body& p = b.body[i];
     apply_pair(b, p, p.x, p.y, b.body[j], dx, dy, f);
 }
@@ -197,7 +198,9 @@ void jacobi_rows(const UniformGrid& g, RelaxBodies& b, int row0, int row1) {
 // candidates, so that every candidate is written and the count steps by the test, with no
 // branch and no capacity check on the chain of pairs (against a push_back, medians of 8
 // alternating runs of pile_20k, 200 frames, 1 thread: 0.96x the time).
-template <bool kList>
+// kOverRelax: each push RelaxBodies::omega times over (the separation before the first step);
+// its own instance, so that a step's chain of pairs holds no multiply for it.
+template <bool kList, bool kOverRelax = false>
 void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<BodyPair>* listed, std::size_t* count) {
     const auto start = g.cell_start();
     const int nx = g.nx(), ny = g.ny();
@@ -233,6 +236,7 @@ void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<
                     px = p.x, py = p.y;
                     return;
                 }
+                if constexpr (kOverRelax) f *= b.omega;
                 apply_pair(b, p, px, py, q, dx, dy, f);
             };
             // The rest of this cell and the next one in the row are contiguous.
@@ -314,6 +318,7 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
             if (clamp) clamp_rows(g, b, y, y + 2);
         }
     };
+    const bool over_relaxed = b.omega != 1.0;
     for (int parity = 0; parity < 2; ++parity) {
         static const char sites[2] = {};
         std::vector<std::size_t> sizes;
@@ -321,8 +326,12 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
         if (!listed) {
             pool.run_parts(&sites[parity], sizes, [&](std::size_t t) {
                 with_kernels([&] {
-                    rows(parity, blocks[2 * t], blocks[2 * t + 1],
-                         [&](int y) { gauss_seidel_row<false>(g, b, y, nullptr, nullptr); });
+                    rows(parity, blocks[2 * t], blocks[2 * t + 1], [&](int y) {
+                        if (over_relaxed)
+                            gauss_seidel_row<false, true>(g, b, y, nullptr, nullptr);
+                        else
+                            gauss_seidel_row<false>(g, b, y, nullptr, nullptr);
+                    });
                 });
             });
             continue;
@@ -342,7 +351,10 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
             std::size_t count = 0;
             with_kernels([&] {
                 rows(parity, blocks[2 * t], blocks[2 * t + 1], [&](int y) {
-                    gauss_seidel_row<true>(g, b, y, &list, &count);
+                    if (over_relaxed)
+                        gauss_seidel_row<true, true>(g, b, y, &list, &count);
+                    else
+                        gauss_seidel_row<true>(g, b, y, &list, &count);
                     ends.push_back(static_cast<std::uint32_t>(count));
                 });
             });

@@ -99,6 +99,9 @@ void Solver::separate_initial_overlaps() {
     separation_.cap = max_passes;
     for (int pass = 0; pass < max_passes; ++pass) {
         separation_.passes = pass + 1;
+        // Plain passes first, so circles end where they touch; a jam still spreading after
+        // kSeparationPlainPasses is over-relaxed (constants.h).
+        bodies_.omega = pass >= kSeparationPlainPasses ? kSeparationOverRelaxation : 1.0;
         if (grid) grid_.build(state_.x, max_diameter_, pool_.get());
         gather(grid ? grid_.order().data() : nullptr);
         const std::vector<Body> before = bodies_.body;
@@ -111,7 +114,10 @@ void Solver::separate_initial_overlaps() {
         for (std::size_t k = 0; k < size(); ++k)
             moved =
                 std::max({moved, std::abs(bodies_.body[k].x - before[k].x), std::abs(bodies_.body[k].y - before[k].y)});
-        if (!(moved > settled)) return;
+        if (!(moved > settled)) {
+            bodies_.omega = 1.0;
+            return;
+        }
         for (std::size_t k = 0; k < size(); ++k) {
             const std::size_t i = slot_[k];
             state_.x[2 * i] = bodies_.body[k].x;
@@ -119,6 +125,7 @@ void Solver::separate_initial_overlaps() {
         }
     }
     separation_.stopped_at_cap = true; // every pass moved some circle by more than rounding
+    bodies_.omega = 1.0;
 }
 
 Solver::~Solver() = default;
