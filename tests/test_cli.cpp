@@ -51,7 +51,7 @@ TEST_F(Cli, SummaryJsonAndDurationOverride) {
     EXPECT_NE(j.find("\"period_exact\": 2.367841947"), std::string::npos) << j;
 }
 
-// A separation that stops at its cap is told before the first step, and the summary says so: 400
+// A separation that leaves overlap is told before the first step, and the summary says so: 400
 // circles of r = 0.5 m placed in a 2 × 2 m box of a 12 × 12 m window cannot fit (1,024 passes),
 // and the steps then push the overlaps left apart as speed (energy from 0 J, the warning's
 // claim); a 10 × 10 lattice placed 10 % into itself with room around it separates, starts at
@@ -87,6 +87,17 @@ TEST_F(Cli, SeparationStoppedAtItsCapIsTold) {
     const std::size_t at = r.out.find("\"kinetic_energy\": ");
     ASSERT_NE(at, std::string::npos) << r.out;
     EXPECT_LT(std::stod(r.out.substr(at + 18)), 1e-9) << r.out; // 100 circles of 1 kg: < 5 µm/s each
+
+    // 110 circles in a 10 × 10 m window pass the area test (86 % of it) but cannot all fit: the
+    // passes stop moving them before the cap, with overlap left, and that is told too.
+    const std::string stuck = write_scene("stuck.toml", "width = 10.0\nheight = 10.0",
+                                          "kind = 'random'\ncount = 110\nseed = 3\nmin = [0.5, 0.5]\nmax = [9.5, 9.5]");
+    r = run("run " + stuck + " --quiet --summary-json -");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("warning: the separation before the first step ended after "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("passes, the circles no longer moving, with "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"separation_stopped_at_cap\": false"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("\"energy_final\": 0,"), std::string::npos) << r.out; // speed from the push
 }
 
 TEST_F(Cli, PendulumCsvHeader) {

@@ -148,13 +148,21 @@ std::int64_t total_steps(const Scene& s, const RunOptions& o) {
 } // namespace
 
 std::string separation_warning(const World& world) {
+    // Overlap left by a separation that settles is rounding: under 1e-9 of the smaller radius
+    // in the lattices and random jams of docs/physics.md "Contacts" (5e-11 m of r = 0.5 m).
+    // A millionth of it is far above that and far below anything a frame shows.
+    constexpr double kLeftOverlapFraction = 1e-6;
     const InitialSeparation sep = world.initial_separation();
-    if (!sep.stopped_at_cap) return {};
+    if (sep.passes == 0) return {};
     const OverlapStats o = world.overlap_stats();
-    return fmt::format("the separation before the first step stopped at its cap of {} passes with {} pair(s) still "
-                       "overlapping, by up to {:.3g} m ({:.3g} % of the smaller radius): the steps push them apart, "
-                       "and that push can become speed the scene did not start with",
-                       sep.cap, o.overlapping, o.max_overlap, 100.0 * o.max_overlap_fraction);
+    if (!(o.max_overlap_fraction > kLeftOverlapFraction)) return {};
+    const std::string how = sep.stopped_at_cap
+                                ? fmt::format("stopped at its cap of {} passes", sep.cap)
+                                : fmt::format("ended after {} passes, the circles no longer moving,", sep.passes);
+    return fmt::format("the separation before the first step {} with {} pair(s) still overlapping, by up to {:.3g} m "
+                       "({:.3g} % of the smaller radius): the steps push them apart, and that push can become speed "
+                       "the scene did not start with",
+                       how, o.overlapping, o.max_overlap, 100.0 * o.max_overlap_fraction);
 }
 
 namespace {
