@@ -22,8 +22,9 @@ struct OverlapStats {
 
 /// The separation of circles placed overlapping, before the first step (docs/physics.md
 /// "Contacts"): pushes as positions only, until no pass moves a circle by more than rounding
-/// or the cap is reached. Stopped at the cap, the overlaps left are pushed apart by the steps,
-/// and that push can become speed: energy the scene did not start with.
+/// or the cap is reached. Overlap it leaves (at the cap, or where circles that cannot all fit
+/// stop moving) is pushed apart by the steps, and that push can become speed: energy the scene
+/// did not start with.
 struct InitialSeparation {
     int passes = 0;              // passes taken (0 without collisions or overlaps to separate)
     int cap = 0;                 // passes allowed: 20,000, or 1,024 for circles that cannot fit

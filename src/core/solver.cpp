@@ -106,6 +106,7 @@ void Solver::separate_initial_overlaps() {
         gather(grid ? grid_.order().data() : nullptr);
         const std::vector<Body> before = bodies_.body;
         relax_and_clamp(1);
+        bodies_.omega = 1.0; // the steps' pushes are never over-relaxed
         // Done once no circle moved by more than rounding: exactly touching rows can pass one
         // ulp back and forth between two circles for ever (a 70 × 70 hexagonal pile spent all
         // 20,000 passes, 7 s, moving two circles by 2.2e-16 m each pass).
@@ -114,10 +115,7 @@ void Solver::separate_initial_overlaps() {
         for (std::size_t k = 0; k < size(); ++k)
             moved =
                 std::max({moved, std::abs(bodies_.body[k].x - before[k].x), std::abs(bodies_.body[k].y - before[k].y)});
-        if (!(moved > settled)) {
-            bodies_.omega = 1.0;
-            return;
-        }
+        if (!(moved > settled)) return;
         for (std::size_t k = 0; k < size(); ++k) {
             const std::size_t i = slot_[k];
             state_.x[2 * i] = bodies_.body[k].x;
@@ -125,7 +123,6 @@ void Solver::separate_initial_overlaps() {
         }
     }
     separation_.stopped_at_cap = true; // every pass moved some circle by more than rounding
-    bodies_.omega = 1.0;
 }
 
 Solver::~Solver() = default;

@@ -148,14 +148,10 @@ std::int64_t total_steps(const Scene& s, const RunOptions& o) {
 } // namespace
 
 std::string separation_warning(const World& world) {
-    // Overlap left by a separation that settles is rounding: under 1e-9 of the smaller radius
-    // in the lattices and random jams of docs/physics.md "Contacts" (5e-11 m of r = 0.5 m).
-    // A millionth of it is far above that and far below anything a frame shows.
-    constexpr double kLeftOverlapFraction = 1e-6;
     const InitialSeparation sep = world.initial_separation();
     if (sep.passes == 0) return {};
     const OverlapStats o = world.overlap_stats();
-    if (!(o.max_overlap_fraction > kLeftOverlapFraction)) return {};
+    if (!(o.max_overlap_fraction > kSeparationLeftOverlap)) return {};
     const std::string how = sep.stopped_at_cap
                                 ? fmt::format("stopped at its cap of {} passes", sep.cap)
                                 : fmt::format("ended after {} passes, the circles no longer moving,", sep.passes);

@@ -17,6 +17,11 @@ namespace vbx {
 
 /// The window, s, at the end of a run over which the settled kinetic energy is averaged.
 inline constexpr double kSettleWindow = 1.0;
+/// Overlap, as a fraction of the smaller radius, that the separation before the first step may
+/// leave without a warning (separation_warning). One that settles leaves rounding: under 1e-9
+/// in the lattices and random jams of docs/physics.md "Contacts" (5e-11 m of r = 0.5 m); a
+/// millionth is far above that and far below anything a frame shows.
+inline constexpr double kSeparationLeftOverlap = 1e-6;
 
 struct RunOptions {
     std::optional<double> duration;          // overrides the scene's, s
@@ -66,8 +71,10 @@ struct RunSummary {
     bool interrupted = false;                    // stopped early by RunOptions::stop
 };
 
-/// For a world whose initial separation stopped at its cap with circles still overlapping: what
-/// is left and what the steps make of it (a warning's text). Empty when it settled.
+/// For a world whose separation before the first step left circles overlapping by more than
+/// kSeparationLeftOverlap of the smaller radius (at its cap, or where circles that cannot all
+/// fit stopped moving): what is left and what the steps make of it, a warning's text. Empty
+/// when it left only rounding.
 std::string separation_warning(const World& world);
 
 /// Run the scene to its end (or until options.stop). Throws RunError on non-finite state,
