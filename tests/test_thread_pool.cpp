@@ -2,7 +2,8 @@
 // run() returns only when all are done, for any thread count, through runs in quick succession
 // (workers spinning), after pauses long enough for the workers to sleep, and past the 65,535
 // tasks one run word holds; run_parts runs each part once, on its own thread when that thread
-// is there, and its splits follow how fast each thread ran its part.
+// is there, and its splits follow how fast each thread ran its part (the learning rule against
+// its closed form).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,31 +72,63 @@ TEST(ThreadPool, FixedSharesSplitAsGiven) {
     EXPECT_THROW(pool.fix_shares({0.5, 0.5}), std::invalid_argument);
 }
 
-// The split follows the threads' speeds: each part sleeps in proportion to its units, thread
-// 1 three times as long a unit as thread 0 at one site and a third as long at another, so a
-// balanced split gives thread 0 three quarters of the first site's work and a quarter of the
-// second's. Sleeps are wall time, so a busy machine delays them but does not change their
-// ratio much; each run moves the shares a quarter of the way, and after 40 runs they are
-// within 0.1 of where they settle. A thread 100 times slower keeps kSplitMinShare of an even
-// share (0.125 of 2), so that it is still timed.
-TEST(ThreadPool, SplitFollowsTheThreadsSpeeds) {
-    ThreadPool pool(2);
-    static const char slow_second = 0, slow_first = 0, very_slow_second = 0;
-    auto learn = [&](const void* site, double us_a_unit_0, double us_a_unit_1) {
-        for (int r = 0; r < 40; ++r) {
-            const std::vector<std::size_t> b = pool.split(site, 2000);
-            const std::vector<std::size_t> sizes{b[1] - b[0], b[2] - b[1]};
-            pool.run_parts(site, sizes, [&](std::size_t k) {
-                const double us = static_cast<double>(sizes[k]) * (k == 0 ? us_a_unit_0 : us_a_unit_1);
-                std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(us)));
-            });
+// The learning rule against its closed form. Thread 1 three times as slow a unit as thread 0:
+// a split that balances them gives thread 0 3/4. From even shares one step moves a quarter of
+// the way (0.5 + 0.25 (0.75 - 0.5) = 0.5625, exact in binary); each step after takes the split
+// it made, so the distance to 3/4 shrinks by 3/4 a step and is below 1e-9 after 80 steps. A
+// thread 100 times as slow keeps kSplitMinShare of an even share (0.125 of 2), the others
+// giving the lift up in proportion to what they hold above the floor. Parts under
+// kSplitMinUnits or untimed teach nothing.
+TEST(ThreadPool, SplitLearnsTheThreadsSpeeds) {
+    auto learn = [](std::vector<double> share, std::vector<double> s_a_unit, int steps) {
+        const std::size_t total = 1'000'000;
+        for (int r = 0; r < steps; ++r) {
+            std::vector<std::size_t> sizes(share.size());
+            std::vector<double> seconds(share.size());
+            for (std::size_t k = 0; k < share.size(); ++k) {
+                sizes[k] = static_cast<std::size_t>(share[k] * total);
+                seconds[k] = static_cast<double>(sizes[k]) * s_a_unit[k];
+            }
+            EXPECT_TRUE(learn_shares(share, sizes, seconds));
         }
-        return static_cast<double>(pool.split(site, 2000)[1]) / 2000.0; // thread 0's share
+        return share;
     };
-    EXPECT_NEAR(learn(&slow_second, 1.0, 3.0), 0.75, 0.1);
-    EXPECT_NEAR(learn(&slow_first, 3.0, 1.0), 0.25, 0.1);
-    EXPECT_NEAR(learn(&very_slow_second, 0.2, 20.0), 1.0 - 0.5 * kSplitMinShare, 0.02);
-    EXPECT_NEAR(static_cast<double>(pool.split(&slow_second, 2000)[1]) / 2000.0, 0.75, 0.1); // kept apart
+    EXPECT_EQ(learn({0.5, 0.5}, {1e-9, 3e-9}, 1)[0], 0.5625);
+    EXPECT_NEAR(learn({0.5, 0.5}, {1e-9, 3e-9}, 80)[0], 0.75, 1e-5); // sizes rounded to 1e-6 of the total
+    EXPECT_NEAR(learn({0.5, 0.5}, {3e-9, 1e-9}, 80)[0], 0.25, 1e-5);
+    const std::vector<double> floored = learn({0.5, 0.5}, {1e-9, 100e-9}, 80);
+    EXPECT_DOUBLE_EQ(floored[1], 0.5 * kSplitMinShare);
+    EXPECT_NEAR(floored[0], 1.0 - 0.5 * kSplitMinShare, 1e-12);
+    // Three threads, the third 100 times as slow: it is lifted to the floor of 1/12, the
+    // first two (equally fast) keep equal shares, and the three still sum to 1.
+    const std::vector<double> three = learn({1.0 / 3, 1.0 / 3, 1.0 / 3}, {1e-9, 1e-9, 100e-9}, 80);
+    EXPECT_DOUBLE_EQ(three[2], kSplitMinShare / 3);
+    EXPECT_NEAR(three[0], three[1], 1e-12);
+    EXPECT_NEAR(three[0] + three[1] + three[2], 1.0, 1e-12);
+
+    std::vector<double> share{0.5, 0.5};
+    const std::vector<std::size_t> small{kSplitMinUnits - 1, 5000};
+    EXPECT_FALSE(learn_shares(share, small, std::vector<double>{1e-3, 1e-3}));
+    const std::vector<std::size_t> sizes{5000, 5000};
+    EXPECT_FALSE(learn_shares(share, sizes, std::vector<double>{0.0, 1e-3}));
+    EXPECT_EQ(share, (std::vector<double>{0.5, 0.5}));
+}
+
+// run_parts times each part and feeds the rule: thread 1's part sleeps 50 ms, thread 0's 1 ms
+// (long enough for the worker to take its own part meanwhile), so once a run has each part on
+// its own thread the next split gives thread 0 more than half. Only the direction is checked:
+// it fails only if the 1 ms sleep overruns the 50 ms one by 49 ms. A run in which another
+// thread took a part learns nothing, so the runs go on until one learns (at most 50).
+TEST(ThreadPool, RunPartsLearnsFromItsPartsTimes) {
+    ThreadPool pool(2);
+    static const char site = 0;
+    const std::vector<std::size_t> sizes{1000, 1000};
+    for (int r = 0; r < 50 && pool.split(&site, 2000)[1] == 1000; ++r)
+        pool.run_parts(&site, sizes,
+                       [&](std::size_t k) { std::this_thread::sleep_for(std::chrono::milliseconds(k == 1 ? 50 : 1)); });
+    EXPECT_GT(pool.split(&site, 2000)[1], 1000u);
+    static const char other = 0;
+    EXPECT_EQ(pool.split(&other, 2000)[1], 1000u); // each site learns apart
 }
 
 } // namespace

@@ -148,17 +148,25 @@ void ThreadPool::run_parts(const void* site, std::span<const std::size_t> sizes,
         part_own_[k] = k == own;
     });
     if (!site || !fixed_shares_.empty()) return;
-    // Thread k ran sizes[k] units at sizes[k]/time[k] units a second; the shares move part of
-    // the way to those speeds' fractions (once all take equal times they stay). A part run by
-    // another thread, or too small to time, teaches nothing.
+    // A part run by another thread teaches nothing of its own thread's speed.
+    for (std::size_t k = 0; k < t; ++k)
+        if (!part_own_[k]) return;
+    learn_shares(shares_of(site), sizes, part_time_);
+}
+
+bool learn_shares(std::span<double> share, std::span<const std::size_t> sizes, std::span<const double> seconds) {
+    const std::size_t t = share.size();
+    if (sizes.size() != t || seconds.size() != t || t == 0) return false;
+    // Thread k ran sizes[k] units at sizes[k]/seconds[k] units a second; the shares move part
+    // of the way to those speeds' fractions (once all take equal times they stay). A part too
+    // small to time teaches nothing.
     double speed_sum = 0.0;
     for (std::size_t k = 0; k < t; ++k) {
-        if (!part_own_[k] || sizes[k] < kSplitMinUnits || !(part_time_[k] > 0.0)) return;
-        speed_sum += static_cast<double>(sizes[k]) / part_time_[k];
+        if (sizes[k] < kSplitMinUnits || !(seconds[k] > 0.0)) return false;
+        speed_sum += static_cast<double>(sizes[k]) / seconds[k];
     }
-    std::vector<double>& share = shares_of(site);
     for (std::size_t k = 0; k < t; ++k)
-        share[k] += kSplitLearningRate * (static_cast<double>(sizes[k]) / part_time_[k] / speed_sum - share[k]);
+        share[k] += kSplitLearningRate * (static_cast<double>(sizes[k]) / seconds[k] / speed_sum - share[k]);
     // Shares below the floor are lifted to it, the others giving up the difference in
     // proportion to what they hold above it (t × floor ≤ 1, so they hold enough).
     const double floor = kSplitMinShare / static_cast<double>(t);
@@ -172,6 +180,7 @@ void ThreadPool::run_parts(const void* site, std::span<const std::size_t> sizes,
     if (lifted > 0.0)
         for (double& f : share)
             if (f > floor) f -= lifted * (f - floor) / above;
+    return true;
 }
 
 void ThreadPool::run_split(const void* site, std::size_t n, std::size_t tasks,

@@ -86,4 +86,11 @@ private:
     std::condition_variable wake_;
 };
 
+/// One step of a split's learning (ThreadPool::run_parts): `share` (one a thread, summing to
+/// 1) moves kSplitLearningRate of the way to the fractions of the threads' speeds, where
+/// thread k ran sizes[k] units in seconds[k], then no share is left below kSplitMinShare of an
+/// even one. Returns false and leaves `share` as it was when a part is under kSplitMinUnits or
+/// its time is not positive (too small to time).
+bool learn_shares(std::span<double> share, std::span<const std::size_t> sizes, std::span<const double> seconds);
+
 } // namespace vbx
