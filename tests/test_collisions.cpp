@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <verletbox/errors.h>
@@ -128,7 +129,7 @@ TEST(HardCases, TouchingPileStartsWithoutEndlessSeparation) {
     toml += "[forces.gravity]\ng = [0.0, -10.0]\n[collisions]\n";
     const Scene s = load_scene_string(toml, "hex_70x70");
     const Solver solver(s, 1);
-    EXPECT_LT(solver.separation_passes(), 100) << "passes: " << solver.separation_passes();
+    EXPECT_LT(solver.initial_separation().passes, 100) << "passes: " << solver.initial_separation().passes;
     Scene placed = s;
     placed.collisions.reset(); // the centres as placed: nothing separates them
     World start(placed);
@@ -181,7 +182,7 @@ TEST(HardCases, JamThatCannotFitStopsSeparatingAtItsCap) {
     const Scene jammed = scene("width = 12.0\nheight = 12.0",
                                "kind = 'random'\ncount = 400\nseed = 3\nmin = [5.0, 5.0]\nmax = [7.0, 7.0]");
     const Solver stuck(jammed, 1);
-    EXPECT_EQ(stuck.separation_passes(), kMaxJammedSeparationPasses);
+    EXPECT_EQ(stuck.initial_separation().passes, kMaxJammedSeparationPasses);
     EXPECT_EQ(stuck.initial_separation().cap, kMaxJammedSeparationPasses);
     EXPECT_TRUE(stuck.initial_separation().stopped_at_cap);
     double lo = 12.0, hi = 0.0;
@@ -193,8 +194,9 @@ TEST(HardCases, JamThatCannotFitStopsSeparatingAtItsCap) {
     const Scene fits = scene("width = 60.0\nheight = 60.0",
                              "kind = 'grid'\norigin = [20.0, 20.0]\nspacing = [0.9, 0.9]\ncount = [20, 20]");
     const Solver spread(fits, 1);
-    EXPECT_GT(spread.separation_passes(), kMaxJammedSeparationPasses) << "passes: " << spread.separation_passes();
-    EXPECT_LT(spread.separation_passes(), kMaxInitialSeparationPasses); // it settles
+    EXPECT_GT(spread.initial_separation().passes, kMaxJammedSeparationPasses)
+        << "passes: " << spread.initial_separation().passes;
+    EXPECT_LT(spread.initial_separation().passes, kMaxInitialSeparationPasses); // it settles
     EXPECT_EQ(spread.initial_separation().cap, kMaxInitialSeparationPasses);
     EXPECT_FALSE(spread.initial_separation().stopped_at_cap);
 
@@ -231,6 +233,26 @@ TEST(HardCases, SlowJamSettlesWithTheOverRelaxedTail) {
     world.step(s.steps());
     EXPECT_LT(world.kinetic_energy(), 1e-12) << "4,096 circles of 1 kg: under 0.02 µm/s each";
     EXPECT_LT(world.overlap_stats().max_overlap, 1e-9);
+}
+
+// The separation tells a progress callback after every pass (what `run` shows as its
+// "separating overlapping circles" line): passes 1, 2, … up to the count initial_separation()
+// gives, each with its cap, and the callback changes nothing (the same state, bit for bit).
+TEST(HardCases, SeparationTellsItsProgressAfterEveryPass) {
+    const Scene s = load_scene_string("name = 'told'\n[world]\nwidth = 40.0\nheight = 40.0\n[time]\nfps = 60\n"
+                                      "duration = 0.1\n[[particles]]\nkind = 'grid'\norigin = [10.0, 10.0]\n"
+                                      "spacing = [0.9, 0.9]\ncount = [20, 20]\nradius = 0.5\n[collisions]\n",
+                                      "told");
+    std::vector<std::pair<int, int>> told;
+    const World world(s, 2, [&](int passes, int cap) { told.emplace_back(passes, cap); });
+    const InitialSeparation sep = world.initial_separation();
+    ASSERT_GT(sep.passes, 10); // a jam that takes passes
+    ASSERT_EQ(told.size(), static_cast<std::size_t>(sep.passes));
+    for (std::size_t k = 0; k < told.size(); ++k) {
+        EXPECT_EQ(told[k].first, static_cast<int>(k) + 1);
+        EXPECT_EQ(told[k].second, sep.cap);
+    }
+    EXPECT_EQ(world.state_hash(), World(s, 2).state_hash());
 }
 
 // The solver renumbers its arrays into grid order every few sorts (Solver::renumber). That must

@@ -3,6 +3,7 @@
 // step h at a time. Results depend on the definition alone, never on the thread count.
 // One thread at a time may use a World: its readers keep caches (velocities, positions by id).
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -31,13 +32,19 @@ struct InitialSeparation {
     bool stopped_at_cap = false; // the last pass still moved some circle
 };
 
+/// Told after each pass of that separation: the passes so far and the cap. For a progress
+/// line (a jam of 100,000 circles takes about 8,000 passes, most of a minute); it must not use
+/// the World being built.
+using SeparationProgress = std::function<void(int passes, int cap)>;
+
 class Solver;
 
 class World {
 public:
     /// Throws std::invalid_argument with check_world_def()'s reason when `def` cannot make a
     /// world. `threads`: workers for the parallel stages (1 or more; results do not depend on it).
-    explicit World(const WorldDef& def, unsigned threads = 1);
+    /// `progress`, when given, is told how the separation before the first step goes.
+    explicit World(const WorldDef& def, unsigned threads = 1, const SeparationProgress& progress = {});
     ~World();
     World(World&&) noexcept;
     World& operator=(World&&) noexcept;

@@ -146,7 +146,7 @@ def test_views_and_copies(scene_path):
 # A world made in code, without TOML, through WorldDef: a ball falls g t²/2 (velocity Verlet is
 # exact on constant acceleration; h = 1/64 keeps every number a short binary fraction).
 # The separation before the first step, as the CLI's summary reports it: 400 circles that cannot
-# fit in their window stop at the cap of 1,024 passes.
+# fit in their window stop at the cap of 1,024 passes; a progress callback is told each pass.
 def test_initial_separation_equals_the_cli(cli, tmp_path):
     path = tmp_path / "jam.toml"
     path.write_text("name = 'jam'\n[world]\nwidth = 12.0\nheight = 12.0\n[time]\nfps = 60\nsubsteps = 8\n"
@@ -157,6 +157,10 @@ def test_initial_separation_equals_the_cli(cli, tmp_path):
     assert sep == {"passes": 1024, "cap": 1024, "stopped_at_cap": True}
     assert summary["separation_passes"] == sep["passes"]
     assert summary["separation_stopped_at_cap"] is True
+    told = []
+    world = vb.World(vb.load_scene(str(path)), separation_progress=lambda passes, cap: told.append((passes, cap)))
+    assert told == [(k, 1024) for k in range(1, 1025)]  # after every pass, with the cap
+    assert world.state_hash() == vb.World(vb.load_scene(str(path))).state_hash()  # and changing nothing
 
 
 def test_world_from_arrays_follows_the_closed_form():

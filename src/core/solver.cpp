@@ -30,7 +30,8 @@ void Solver::parallel_chunks(std::size_t n, Fn&& fn) {
                      [&](std::size_t, std::size_t begin, std::size_t end) { with_kernels([&] { fn(begin, end); }); });
 }
 
-Solver::Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_t> renumber_sorts)
+Solver::Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_t> renumber_sorts,
+               const SeparationProgress& progress)
     : renumber_sorts_(renumber_sorts.value_or(def.particles.size() >= kRenumberCircles ? kRenumberSorts : 0)),
       settings_(def.integrator), h_(def.h), forces_(def.forces), state_(2 * def.particles.size()),
       collisions_(def.collisions), width_(def.width), height_(def.height),
@@ -80,7 +81,7 @@ Solver::Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_
             material_k_.resize(n);
             contact_.material = &material_k_;
         }
-        if (collisions_->response == ContactResponse::velocity) separate_initial_overlaps();
+        if (collisions_->response == ContactResponse::velocity) separate_initial_overlaps(progress);
     }
     // Only a world whose collision stage uses the grid renumbers (see keeps_positions_by_id).
     if (!(collisions_ && collisions_->circles && collisions_->broad_phase == BroadPhase::grid)) renumber_sorts_ = 0;
@@ -91,7 +92,7 @@ Solver::Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_
 // push would be speed (two circles 0.25 m into each other would fly apart). Circles that cannot
 // fit in their window get kMaxJammedSeparationPasses, not kMaxInitialSeparationPasses: their
 // overlaps cannot all go (constants.h).
-void Solver::separate_initial_overlaps() {
+void Solver::separate_initial_overlaps(const SeparationProgress& progress) {
     if (!collisions_->circles || size() < 2) return;
     const bool grid = collisions_->broad_phase == BroadPhase::grid;
     const bool jammed = collisions_->window && moving_circles_cannot_fit(radius_, fixed_, width_, height_);
@@ -107,6 +108,7 @@ void Solver::separate_initial_overlaps() {
         const std::vector<Body> before = bodies_.body;
         relax_and_clamp(1);
         bodies_.omega = 1.0; // the steps' pushes are never over-relaxed
+        if (progress) progress(separation_.passes, max_passes);
         // Done once no circle moved by more than rounding: exactly touching rows can pass one
         // ulp back and forth between two circles for ever (a 70 × 70 hexagonal pile spent all
         // 20,000 passes, 7 s, moving two circles by 2.2e-16 m each pass).

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+#include <verletbox/world.h> // InitialSeparation, SeparationProgress
 #include <verletbox/world_def.h>
 
 #include "constants.h"
@@ -30,8 +31,9 @@ public:
     /// `def` already checked (check_world_def). `threads`: workers for the parallel stages.
     /// `renumber_sorts`: grid sorts between renumberings (renumber()), 0 for none; by default
     /// kRenumberSorts from kRenumberCircles circles on, else none. The results are the same
-    /// bits whatever it is.
-    Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_t> renumber_sorts = std::nullopt);
+    /// bits whatever it is. `progress`: told after each pass of the initial separation.
+    Solver(const WorldDef& def, unsigned threads, std::optional<std::uint64_t> renumber_sorts = std::nullopt,
+           const SeparationProgress& progress = {});
     ~Solver();
 
     /// One step h: integrate the declared forces, relax overlaps and clamp to the window (when
@@ -50,8 +52,7 @@ public:
     std::span<const double> masses() const { return by_id_.mass; }
     std::span<const double> radii() const { return by_id_.radius; }
     std::span<const std::uint8_t> fixed() const { return by_id_.fixed; }
-    /// Passes the initial separation of overlapping circles took (0 without collisions).
-    int separation_passes() const { return separation_.passes; }
+    /// How the separation of circles placed overlapping went (passes 0 without collisions).
     const InitialSeparation& initial_separation() const { return separation_; }
     /// How many times the arrays have taken the grid's order (renumber()).
     std::uint64_t renumbers() const { return renumbers_; }
@@ -98,7 +99,7 @@ private:
     std::span<const double> velocities_in_slots();
     void integrate();
     void resolve_collisions();
-    void separate_initial_overlaps();
+    void separate_initial_overlaps(const SeparationProgress& progress);
     /// state → bodies_ in `order` (null: id order); with_motion: also the velocity pass's inputs
     /// into motion_ (see solve_contact_velocities).
     /// same_order: `order` is the one the last gather used, so only the centres (and motion) are

@@ -66,7 +66,8 @@ const WorldDef& checked(const WorldDef& def) {
 }
 } // namespace
 
-World::World(const WorldDef& def, unsigned threads) : solver_(std::make_unique<Solver>(checked(def), threads)) {}
+World::World(const WorldDef& def, unsigned threads, const SeparationProgress& progress)
+    : solver_(std::make_unique<Solver>(checked(def), threads, std::nullopt, progress)) {}
 World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;

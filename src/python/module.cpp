@@ -7,6 +7,7 @@
 // raises ValueError); World.velocities and .fixed are copies (velocities are reconstructed on
 // read for the Verlet family). Images are copies. The GIL is released while stepping, drawing,
 // diffing and comparing.
+#include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -34,7 +35,8 @@ namespace {
 struct PyWorld {
     std::shared_ptr<const Scene> scene;
     World world;
-    PyWorld(std::shared_ptr<const Scene> s, unsigned threads) : scene(std::move(s)), world(*scene, threads) {}
+    PyWorld(std::shared_ptr<const Scene> s, unsigned threads, const SeparationProgress& progress = {})
+        : scene(std::move(s)), world(*scene, threads, progress) {}
 };
 
 unsigned checked_threads(int threads) {
@@ -260,17 +262,19 @@ PYBIND11_MODULE(_core, m) {
         py::arg("text"), py::arg("name") = "<string>", "A scene from TOML text; `name` stands for the file");
 
     py::class_<PyWorld>(m, "World", "The particle world, stepped one h at a time")
-        .def(py::init([](const Scene& s, int threads) {
-                 return std::make_unique<PyWorld>(world_scene(s), checked_threads(threads));
+        // separation_progress(passes, cap) is called after each pass of the separation before
+        // the first step, with the GIL held (construction does not release it).
+        .def(py::init([](const Scene& s, int threads, const SeparationProgress& progress) {
+                 return std::make_unique<PyWorld>(world_scene(s), checked_threads(threads), progress);
              }),
-             py::arg("scene"), py::arg("threads") = 1)
-        .def(py::init([](const WorldDef& d, int threads) {
+             py::arg("scene"), py::arg("threads") = 1, py::arg("separation_progress") = py::none())
+        .def(py::init([](const WorldDef& d, int threads, const SeparationProgress& progress) {
                  auto s = std::make_shared<Scene>();
                  static_cast<WorldDef&>(*s) = d;
                  s->source = "<WorldDef>";
-                 return std::make_unique<PyWorld>(std::move(s), checked_threads(threads));
+                 return std::make_unique<PyWorld>(std::move(s), checked_threads(threads), progress);
              }),
-             py::arg("definition"), py::arg("threads") = 1)
+             py::arg("definition"), py::arg("threads") = 1, py::arg("separation_progress") = py::none())
         .def(
             "step",
             [](PyWorld& w, std::int64_t n) {

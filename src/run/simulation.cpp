@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -60,6 +61,37 @@ private:
     std::int64_t total_;
     int substeps_;
     bool frames_;
+    Clock::time_point start_;
+    double last_ = 0.0;
+    bool shown_ = false;
+};
+
+/// "separating overlapping circles: pass 5200 of at most 20000, 12.0 s" on stderr once the
+/// separation before the first step has taken a second (a jam of 100,000 circles spends most
+/// of a minute there before the step line can start); cleared when it ends.
+class SeparationLine {
+public:
+    explicit SeparationLine(bool enabled) : enabled_(enabled), start_(Clock::now()) {}
+    SeparationLine(const SeparationLine&) = delete;
+    SeparationLine& operator=(const SeparationLine&) = delete;
+    ~SeparationLine() {
+        if (shown_) std::fprintf(stderr, "\r%70s\r", "");
+    }
+    /// The World's callback (empty when not enabled, so the solver does not call it at all).
+    SeparationProgress callback() {
+        if (!enabled_) return {};
+        return [this](int passes, int cap) {
+            const double elapsed = seconds_since(start_);
+            if (elapsed < 1.0 || elapsed - last_ < 0.25) return;
+            last_ = elapsed;
+            std::fprintf(stderr, "\rseparating overlapping circles: pass %d of at most %d, %.1f s   ", passes, cap,
+                         elapsed);
+            shown_ = true;
+        };
+    }
+
+private:
+    bool enabled_;
     Clock::time_point start_;
     double last_ = 0.0;
     bool shown_ = false;
@@ -165,7 +197,9 @@ namespace {
 
 RunSummary run_world(const Scene& s, const RunOptions& o) {
     RunSummary r;
-    World world(s, o.threads);
+    std::optional<SeparationLine> separating(std::in_place, o.progress);
+    World world(s, o.threads, separating->callback());
+    separating.reset(); // the line cleared before any warning
     if (s.collisions) r.separation = world.initial_separation();
     if (o.warn)
         if (const std::string w = separation_warning(world); !w.empty()) o.warn(w);
@@ -305,7 +339,9 @@ std::vector<std::uint8_t> render_at(const Scene& s, double t, unsigned threads, 
         }
         renderer.draw(frame_for_pendulum(s, st.x[0], 1.0 / renderer.scale()));
     } else {
-        World world(s, threads);
+        std::optional<SeparationLine> separating(std::in_place, progress);
+        World world(s, threads, separating->callback());
+        separating.reset();
         for (std::int64_t k = 0; k < steps; ++k) {
             world.step();
             shown.update(k + 1);
