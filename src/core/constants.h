@@ -59,7 +59,8 @@ inline constexpr double kHexagonalPacking = 0.9068996821171089;
 /// hard_huge_circle.toml (a circle wider than its window, which the clamp holds at the middle)
 /// settles in 192 passes under this cap. The test is sufficient, not necessary: 110 circles of
 /// r = 0.5 m in a 10 × 10 m window cover 86.4 % of it, yet more than its hexagonal rows hold
-/// (105), and still take kMaxInitialSeparationPasses (0.14 s).
+/// (105), and are given kMaxInitialSeparationPasses; placed at random (seed 3, as in the CLI
+/// tests) they stop moving after 2,451 passes with overlap left, which `run` warns about.
 inline constexpr int kMaxJammedSeparationPasses = 1024;
 /// The initial separation's plain passes, before it over-relaxes: a jam still spreading after
 /// these gets each push kSeparationOverRelaxation times its overlap. Gauss–Seidel spreads a
