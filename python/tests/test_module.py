@@ -161,6 +161,11 @@ def test_initial_separation_equals_the_cli(cli, tmp_path):
     world = vb.World(vb.load_scene(str(path)), separation_progress=lambda passes, cap: told.append((passes, cap)))
     assert told == [(k, 1024) for k in range(1, 1025)]  # after every pass, with the cap
     assert world.state_hash() == vb.World(vb.load_scene(str(path))).state_hash()  # and changing nothing
+    def stop_at_ten(passes, cap):
+        if passes == 10:
+            raise KeyboardInterrupt  # what Ctrl-C in the callback does: the separation ends there
+    with pytest.raises(KeyboardInterrupt):
+        vb.World(vb.load_scene(str(path)), threads=2, separation_progress=stop_at_ten)
 
 
 def test_world_from_arrays_follows_the_closed_form():
