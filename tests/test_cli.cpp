@@ -299,6 +299,44 @@ TEST_F(Cli, InterruptLeavesOnlyCompleteFrames) {
     }
 }
 
+// SIGINT during the separation before the first step (a 150 × 150 lattice placed 10 % into
+// itself: 4,773 passes, about 5 s here) ends the run there: exit 130, "interrupted at t = 0 s"
+// with no frame, and no file written. Before this the separation ran to its end, and the run
+// stopped after its first frame (t = 1/60 s, two frames written). The signal is sent once the
+// scene's overlap warning, printed just before the run starts, has appeared, plus 0.3 s.
+TEST_F(Cli, InterruptDuringTheSeparationWritesNothing) {
+    const fs::path scene = dir_ / "jam150.toml", out = dir_ / "frames", csv = dir_ / "state.csv",
+                   err = dir_ / "stderr.txt";
+    std::ofstream(scene) << "name = 'jam150'\n[world]\nwidth = 300.0\nheight = 300.0\n[time]\nfps = 60\n"
+                            "substeps = 8\nduration = 1.0\n[[particles]]\nkind = 'grid'\norigin = [80.0, 80.0]\n"
+                            "spacing = [0.9, 0.9]\ncount = [150, 150]\nradius = 0.5\n[collisions]\n";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        std::freopen("/dev/null", "w", stdout);
+        std::freopen(err.c_str(), "w", stderr);
+        execl(VERLETBOX_EXE, VERLETBOX_EXE, "run", scene.c_str(), "-q", "--out", out.c_str(), "--state-csv",
+              csv.c_str(), nullptr);
+        _exit(127);
+    }
+    auto stderr_text = [&] {
+        std::ifstream in(err);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    for (int i = 0; i < 600 && stderr_text().find("overlaps at t = 0") == std::string::npos; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_EQ(kill(pid, SIGINT), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    const std::string text = stderr_text();
+    EXPECT_NE(text.find("interrupted at t = 0 s: 0 complete frame(s) written"), std::string::npos) << text;
+    EXPECT_FALSE(fs::exists(csv));
+    EXPECT_TRUE(files(out).empty());
+}
+
 // Without ffmpeg on PATH, --video is refused before the run (exit 2) and no video appears.
 TEST_F(Cli, VideoNeedsFfmpeg) {
     const Result r = run_with_env("PATH=/nonexistent", "run " + vbx::test::scene_path("drop.toml") +

@@ -66,21 +66,26 @@ private:
     bool shown_ = false;
 };
 
-/// "separating overlapping circles: pass 5200 of at most 20000, 12.0 s" on stderr once the
-/// separation before the first step has taken a second (a jam of 100,000 circles spends most
-/// of a minute there before the step line can start); cleared when it ends.
-class SeparationLine {
+/// The separation of circles placed overlapping, before the first step, watched: on a
+/// terminal "separating overlapping circles: pass 5200 of at most 20000, 12.0 s" on stderr once
+/// it has taken a second (a jam of 100,000 circles spends most of a minute there before the
+/// step line can start), cleared when it ends; and a stop asked for (Ctrl-C) ends it there,
+/// through SeparationStopped, before any output exists.
+struct SeparationStopped {};
+class SeparationWatch {
 public:
-    explicit SeparationLine(bool enabled) : enabled_(enabled), start_(Clock::now()) {}
-    SeparationLine(const SeparationLine&) = delete;
-    SeparationLine& operator=(const SeparationLine&) = delete;
-    ~SeparationLine() {
+    SeparationWatch(bool line, const std::atomic<bool>* stop) : line_(line), stop_(stop), start_(Clock::now()) {}
+    SeparationWatch(const SeparationWatch&) = delete;
+    SeparationWatch& operator=(const SeparationWatch&) = delete;
+    ~SeparationWatch() {
         if (shown_) std::fprintf(stderr, "\r%70s\r", "");
     }
-    /// The World's callback (empty when not enabled, so the solver does not call it at all).
+    /// The World's callback (empty when there is nothing to watch: the solver then calls none).
     SeparationProgress callback() {
-        if (!enabled_) return {};
+        if (!line_ && !stop_) return {};
         return [this](int passes, int cap) {
+            if (stop_ && stop_->load()) throw SeparationStopped{};
+            if (!line_) return;
             const double elapsed = seconds_since(start_);
             if (elapsed < 1.0 || elapsed - last_ < 0.25) return;
             last_ = elapsed;
@@ -91,7 +96,8 @@ public:
     }
 
 private:
-    bool enabled_;
+    bool line_;
+    const std::atomic<bool>* stop_;
     Clock::time_point start_;
     double last_ = 0.0;
     bool shown_ = false;
@@ -197,9 +203,17 @@ namespace {
 
 RunSummary run_world(const Scene& s, const RunOptions& o) {
     RunSummary r;
-    std::optional<SeparationLine> separating(std::in_place, o.progress);
-    World world(s, o.threads, separating->callback());
-    separating.reset(); // the line cleared before any warning
+    std::optional<World> made;
+    {
+        SeparationWatch separating(o.progress, o.stop); // its line cleared before any warning
+        try {
+            made.emplace(s, o.threads, separating.callback());
+        } catch (const SeparationStopped&) {
+            r.interrupted = true; // at t = 0, nothing written
+            return r;
+        }
+    }
+    World& world = *made;
     if (s.collisions) r.separation = world.initial_separation();
     if (o.warn)
         if (const std::string w = separation_warning(world); !w.empty()) o.warn(w);
@@ -339,7 +353,7 @@ std::vector<std::uint8_t> render_at(const Scene& s, double t, unsigned threads, 
         }
         renderer.draw(frame_for_pendulum(s, st.x[0], 1.0 / renderer.scale()));
     } else {
-        std::optional<SeparationLine> separating(std::in_place, progress);
+        std::optional<SeparationWatch> separating(std::in_place, progress, nullptr);
         World world(s, threads, separating->callback());
         separating.reset();
         for (std::int64_t k = 0; k < steps; ++k) {
