@@ -34,7 +34,8 @@ struct InitialSeparation {
 
 /// Told after each pass of that separation: the passes so far and the cap. For a progress
 /// line (a jam of 100,000 circles takes about 8,000 passes, most of a minute); it must not use
-/// the World being built.
+/// the World being built. An exception it throws ends the separation and leaves the World's
+/// constructor (`run` stops there on Ctrl-C).
 using SeparationProgress = std::function<void(int passes, int cap)>;
 
 class Solver;
