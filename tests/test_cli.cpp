@@ -337,6 +337,92 @@ TEST_F(Cli, InterruptDuringTheSeparationWritesNothing) {
     EXPECT_TRUE(files(out).empty());
 }
 
+// verletbox with these arguments in a child process, its stdout and stderr to /dev/null.
+pid_t spawn_quiet(std::vector<std::string> args) {
+    args.insert(args.begin(), VERLETBOX_EXE);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        std::freopen("/dev/null", "w", stdout);
+        std::freopen("/dev/null", "w", stderr);
+        std::vector<char*> argv;
+        for (std::string& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(VERLETBOX_EXE, argv.data());
+        _exit(127);
+    }
+    return pid;
+}
+
+// Every name under `dir`, recursively, that holds ".tmp." (an AtomicFile's temporary).
+std::vector<std::string> temporaries(const fs::path& dir) {
+    std::vector<std::string> out;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.path().filename().string().find(".tmp.") != std::string::npos) out.push_back(e.path().string());
+    return out;
+}
+
+// A signal that ends the process leaves no temporary behind: `frame` killed by SIGINT while it
+// steps to t = 9 s (its PNG's temporary opened before the stepping), and `run` given SIGTERM
+// right after SIGINT (the first asks for a stop after the frame in hand; the second, microseconds
+// later, ends the process while the state CSV's and the summary's temporaries are open and
+// frames are being written; two SIGINTs sent at once can merge into one), and the same with a
+// --video run. All die by the signal, and the only files left are complete frames. Before the handler removed them,
+// both left their temporaries (a.png.tmp.PID; s.csv.tmp.PID and sum.json.tmp.PID).
+TEST_F(Cli, SignalsLeaveNoTemporaries) {
+    const std::string pile = vbx::test::scene_path("pile_20k.toml");
+    auto wait_for = [](auto&& ready) {
+        for (int i = 0; i < 1200 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        return ready();
+    };
+    auto killed_by = [](pid_t pid, int sig, int or_sig) {
+        int status = 0;
+        return waitpid(pid, &status, 0) == pid && WIFSIGNALED(status) &&
+               (WTERMSIG(status) == sig || WTERMSIG(status) == or_sig);
+    };
+
+    const fs::path one = dir_ / "one";
+    fs::create_directories(one);
+    pid_t pid = spawn_quiet({"frame", pile, "--time", "9", "--out", (one / "a.png").string()});
+    ASSERT_GT(pid, 0);
+    ASSERT_TRUE(wait_for([&] { return !temporaries(one).empty(); }));
+    ASSERT_EQ(kill(pid, SIGINT), 0);
+    EXPECT_TRUE(killed_by(pid, SIGINT, SIGINT));
+    EXPECT_TRUE(files(one).empty()) << files(one).front();
+
+    const fs::path two = dir_ / "two";
+    fs::create_directories(two);
+    pid = spawn_quiet({"run", pile, "-q", "--out", (two / "frames").string(), "--state-csv", (two / "s.csv").string(),
+                       "--summary-json", (two / "sum.json").string()});
+    ASSERT_GT(pid, 0);
+    ASSERT_TRUE(wait_for([&] { return files(two / "frames").size() >= 2; }));
+    ASSERT_GE(temporaries(two).size(), 2u); // the CSV's and the summary's at least
+    ASSERT_EQ(kill(pid, SIGINT), 0);
+    ASSERT_EQ(kill(pid, SIGTERM), 0); // two of one signal sent at once may arrive as one
+    EXPECT_TRUE(killed_by(pid, SIGINT, SIGTERM));
+    EXPECT_EQ(temporaries(two), std::vector<std::string>{});
+    EXPECT_EQ(files(two), std::vector<std::string>{"frames"});
+    for (const std::string& name : files(two / "frames")) {
+        std::vector<std::uint8_t> rgba;
+        int w = 0, h = 0;
+        std::string error;
+        EXPECT_TRUE(vbx::read_png((two / "frames" / name).string(), rgba, w, h, error)) << name << ": " << error;
+    }
+
+    // ffmpeg's output too, under its temporary name until the run renames it (with ffmpeg
+    // installed, as tools/install-deps.sh does).
+    if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) return;
+    const fs::path three = dir_ / "three";
+    fs::create_directories(three);
+    pid = spawn_quiet({"run", pile, "-q", "--video", (three / "v.mp4").string()});
+    ASSERT_GT(pid, 0);
+    ASSERT_TRUE(wait_for([&] { return !temporaries(three).empty(); }));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300)); // frames on their way to ffmpeg
+    ASSERT_EQ(kill(pid, SIGINT), 0);
+    ASSERT_EQ(kill(pid, SIGTERM), 0);
+    EXPECT_TRUE(killed_by(pid, SIGINT, SIGTERM));
+    EXPECT_TRUE(files(three).empty()) << files(three).front();
+}
+
 // Without ffmpeg on PATH, --video is refused before the run (exit 2) and no video appears.
 TEST_F(Cli, VideoNeedsFfmpeg) {
     const Result r = run_with_env("PATH=/nonexistent", "run " + vbx::test::scene_path("drop.toml") +

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include "atomic_file.h"
 #include "cli_support.h"
 #include "png_io.h"
 #include "test_support.h"
@@ -304,6 +306,49 @@ TEST_F(Safety, StaleTemporaryFilesAreRemoved) {
     EXPECT_FALSE(fs::exists(out / stale));
     EXPECT_TRUE(fs::exists(out / alive)); // its process (this test) still runs
     EXPECT_FALSE(fs::exists(dir_ / ("s.csv.tmp." + std::to_string(child))));
+}
+
+// What a signal handler removes (remove_temporaries_for_signal, called here directly): the
+// temporary of every AtomicFile still open, and nothing else. A committed file's slot is free
+// again (file 0 commits first, and its slot is taken by the next), so kSignalTemporaries open
+// files are all known to it; the ones past that are not (their destructors still remove them).
+TEST_F(Safety, ASignalRemovesEveryOpenTemporaryAndNothingElse) {
+    // (names built by appending: g++ 12 warns falsely on "f" + std::to_string(k), -Wrestrict)
+    auto target = [&](int k) {
+        std::string name = "f";
+        name += std::to_string(k);
+        return (dir_ / name).string();
+    };
+    auto temp_of = [&](int k) {
+        std::string name = target(k);
+        name += ".tmp.";
+        name += std::to_string(::getpid());
+        return fs::path(name);
+    };
+    {
+        vbx::AtomicFile first(target(0));
+        first.stream() << "whole";
+        first.commit();
+    }
+    const int past = 10, n = vbx::kSignalTemporaries + past;
+    std::vector<std::unique_ptr<vbx::AtomicFile>> open;
+    for (int k = 1; k <= n; ++k) {
+        open.push_back(std::make_unique<vbx::AtomicFile>(target(k)));
+        open.back()->stream() << "half";
+        open.back()->stream().flush();
+    }
+    ASSERT_TRUE(fs::exists(temp_of(1)));
+    vbx::remove_temporaries_for_signal();
+    for (int k = 1; k <= vbx::kSignalTemporaries; ++k) EXPECT_FALSE(fs::exists(temp_of(k))) << k;
+    for (int k = vbx::kSignalTemporaries + 1; k <= n; ++k) EXPECT_TRUE(fs::exists(temp_of(k))) << k;
+    EXPECT_EQ(read(target(0)), "whole");
+    open.clear(); // the destructors remove the rest and free every slot
+    std::vector<std::string> left;
+    for (const auto& e : fs::directory_iterator(dir_)) left.push_back(e.path().filename().string());
+    EXPECT_EQ(left, std::vector<std::string>{"f0"});
+    vbx::AtomicFile again(target(1)); // a free slot again
+    vbx::remove_temporaries_for_signal();
+    EXPECT_FALSE(fs::exists(temp_of(1)));
 }
 
 // A disk that fills up: a small tmpfs where the test may mount one (root in a namespace that

@@ -47,13 +47,17 @@ constexpr int kExitScene = 2;
 constexpr int kExitRun = 3;
 constexpr int kExitInterrupted = 130;
 
-// Ctrl-C asks the run to stop after the frame in hand; a second Ctrl-C ends the process.
+// Ctrl-C (or SIGTERM, SIGHUP) ends any command at once, with every temporary of a file not
+// yet whole removed first (remove_temporaries_for_signal), so no half-written file is left.
+// During `run` the first asks the run to stop after the frame in hand instead (g_stop, the run
+// then cleans up as it returns); a second ends the process so.
 std::atomic<bool> g_stop{false};
+std::atomic<bool> g_stop_gently{false}; // set while `run` watches g_stop
 extern "C" void on_signal(int sig) {
-    if (g_stop.exchange(true)) {
-        std::signal(sig, SIG_DFL);
-        std::raise(sig);
-    }
+    if (g_stop_gently.load() && !g_stop.exchange(true)) return;
+    vbx::remove_temporaries_for_signal();
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
 }
 
 int check(const std::string& path) {
@@ -369,9 +373,9 @@ int run(RunArgs args) {
     std::unique_ptr<vbx::AtomicFile> summary_file;
     if (!args.summary_json.empty() && args.summary_json != "-")
         summary_file = std::make_unique<vbx::AtomicFile>(args.summary_json);
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    g_stop_gently = true;
     const vbx::RunSummary summary = vbx::run_scene(scene, options);
+    g_stop_gently = false;
     if (summary.interrupted) {
         fmt::print(stderr, "{}: interrupted at t = {:g} s: {} complete frame(s) written, no partial files\n",
                    args.scene, summary.final_time, summary.frames_written);
@@ -402,6 +406,12 @@ int run(RunArgs args) {
 } // namespace
 
 int main(int argc, char** argv) {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+        struct sigaction was {};
+        if (::sigaction(sig, nullptr, &was) == 0 && was.sa_handler == SIG_IGN)
+            continue; // nohup, `cmd &`: still ignored
+        std::signal(sig, on_signal);
+    }
     CLI::App app{"verletbox: a headless 2D circle-collision sandbox"};
     app.require_subcommand(1);
     app.footer("Examples:\n  verletbox check scenes/galton.toml\n  verletbox run scenes/galton.toml --out frames\n"

@@ -164,7 +164,7 @@ std::string VideoPipe::container_for(const std::string& path) {
 }
 
 VideoPipe::VideoPipe(const std::string& path, int width, int height, double fps)
-    : path_(path), temp_(path + ".tmp." + std::to_string(::getpid())) {
+    : path_(path), temp_(path + ".tmp." + std::to_string(::getpid())), removed_on_signal_(temp_) {
     const std::string container = container_for(path);
     if (container.empty()) throw std::runtime_error("--video " + path + ": the file must end in .mp4, .mkv or .mov");
     if (!available()) throw std::runtime_error("--video needs ffmpeg on PATH (Debian: apt-get install ffmpeg)");
@@ -303,6 +303,7 @@ void VideoPipe::finish() {
     if (std::rename(temp_.c_str(), path_.c_str()) != 0)
         throw std::runtime_error(
             failure(std::string("cannot rename ffmpeg's output (") + std::strerror(errno) + ") to"));
+    removed_on_signal_.leave();
 }
 
 } // namespace vbx

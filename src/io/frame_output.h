@@ -11,6 +11,8 @@
 #include <thread>
 #include <vector>
 
+#include "atomic_file.h" // SignalTemporary
+
 namespace vbx {
 
 /// DIR/frame_000000.png, … each encoded on a worker and written atomically (temporary name,
@@ -84,8 +86,9 @@ private:
     std::string failure(const std::string& what);
 
     std::string path_, temp_;
-    int fd_ = -1;  // ffmpeg's stdin
-    int pid_ = -1; // ffmpeg
+    SignalTemporary removed_on_signal_; // ffmpeg's output until it is renamed into place
+    int fd_ = -1;                       // ffmpeg's stdin
+    int pid_ = -1;                      // ffmpeg
     std::thread stderr_reader_;
     std::string stderr_;        // what ffmpeg said (the last 4 KiB)
     std::string stderr_status_; // how ffmpeg ended when it failed; empty on success
