@@ -50,7 +50,7 @@ constexpr int kExitInterrupted = 130;
 // Ctrl-C (or SIGTERM, SIGHUP) ends any command at once, with every temporary of a file not
 // yet whole removed first (remove_temporaries_for_signal), so no half-written file is left.
 // During `run` the first asks the run to stop after the frame in hand instead (g_stop, the run
-// then cleans up as it returns); a second ends the process so.
+// then cleans up as it returns), and a second ends it as any other command ends.
 std::atomic<bool> g_stop{false};
 std::atomic<bool> g_stop_gently{false}; // set while `run` watches g_stop
 extern "C" void on_signal(int sig) {

@@ -22,6 +22,7 @@ struct TempSlot {
     std::atomic<std::uint64_t> word{0};
     char path[4096];
 };
+static_assert(std::atomic<std::uint64_t>::is_always_lock_free, "a signal handler reads these words");
 TempSlot g_temporaries[kSignalTemporaries];
 constexpr std::uint64_t kFree = 0, kFilling = 1, kLive = 2;
 

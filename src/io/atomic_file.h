@@ -43,10 +43,10 @@ private:
     bool committed_ = false;
 };
 
-/// Removes every SignalTemporary's file (each AtomicFile's not yet committed or removed), for a signal handler
-/// about to end the process (Ctrl-C, SIGTERM): async-signal-safe (atomics and unlink only). Up
-/// to kSignalTemporaries files at a time are known to it; one made while all are taken is
-/// still removed by its owner, not by this.
+/// Removes every SignalTemporary's file (each AtomicFile's not yet committed or removed), for
+/// a signal handler about to end the process (Ctrl-C, SIGTERM): async-signal-safe (lock-free
+/// atomics and unlink only). Up to kSignalTemporaries files at a time are known to it; one made
+/// while all are taken is still removed by its owner, not by this.
 void remove_temporaries_for_signal() noexcept;
 inline constexpr int kSignalTemporaries = 256;
 

@@ -1,10 +1,12 @@
 #include "simulation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -29,41 +31,65 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+/// A line on stderr rewritten in place: due once a second has gone by, then at most every
+/// 0.25 s; cleared when it ends.
+class StatusLine {
+public:
+    explicit StatusLine(bool enabled) : enabled_(enabled), start_(Clock::now()) {}
+    StatusLine(const StatusLine&) = delete;
+    StatusLine& operator=(const StatusLine&) = delete;
+    ~StatusLine() {
+        if (shown_) std::fprintf(stderr, "\r%*s\r", width_, "");
+    }
+    bool enabled() const { return enabled_; }
+    double elapsed() const { return seconds_since(start_); }
+    /// Whether to show() now (and, if so, the next one is 0.25 s away).
+    bool due() {
+        if (!enabled_) return false;
+        const double t = elapsed();
+        if (t < 1.0 || t - last_ < 0.25) return false;
+        last_ = t;
+        return true;
+    }
+    void show(const std::string& text) {
+        std::fprintf(stderr, "\r%s   ", text.c_str());
+        width_ = std::max(width_, static_cast<int>(text.size()) + 3);
+        shown_ = true;
+    }
+
+private:
+    bool enabled_;
+    Clock::time_point start_;
+    double last_ = 0.0;
+    bool shown_ = false;
+    int width_ = 0;
+};
+
 /// "step 120000/1000000 (12%), 3.1 s left" on stderr once the run has taken a second; for a
 /// rendered run "frame 120/600, 41.3 frames/s, 11.6 s left".
 class Progress {
 public:
     Progress(bool enabled, std::int64_t total, int substeps, bool frames)
-        : enabled_(enabled), total_(total), substeps_(substeps), frames_(frames), start_(Clock::now()) {}
+        : line_(enabled), total_(total), substeps_(substeps), frames_(frames) {}
     void update(std::int64_t done) {
-        if (!enabled_ || (done & 63) != 0) return;
-        const double elapsed = seconds_since(start_);
-        if (elapsed < 1.0 || elapsed - last_ < 0.25) return;
-        last_ = elapsed;
+        if ((done & 63) != 0 || !line_.due()) return;
+        const double elapsed = line_.elapsed();
         const double frac = static_cast<double>(done) / static_cast<double>(total_);
         const double left = elapsed * (1.0 - frac) / frac;
         if (frames_) {
             const std::int64_t f = done / substeps_, ft = (total_ + substeps_ - 1) / substeps_;
-            std::fprintf(stderr, "\rframe %lld/%lld, %.1f frames/s, %.1f s left   ", static_cast<long long>(f),
-                         static_cast<long long>(ft), static_cast<double>(f) / elapsed, left);
+            line_.show(fmt::format("frame {}/{}, {:.1f} frames/s, {:.1f} s left", f, ft,
+                                   static_cast<double>(f) / elapsed, left));
         } else {
-            std::fprintf(stderr, "\rstep %lld/%lld (%3.0f%%), %.1f s left   ", static_cast<long long>(done),
-                         static_cast<long long>(total_), 100.0 * frac, left);
+            line_.show(fmt::format("step {}/{} ({:3.0f}%), {:.1f} s left", done, total_, 100.0 * frac, left));
         }
-        shown_ = true;
-    }
-    ~Progress() {
-        if (shown_) std::fprintf(stderr, "\r%60s\r", "");
     }
 
 private:
-    bool enabled_;
+    StatusLine line_;
     std::int64_t total_;
     int substeps_;
     bool frames_;
-    Clock::time_point start_;
-    double last_ = 0.0;
-    bool shown_ = false;
 };
 
 /// The separation of circles placed overlapping, before the first step, watched: on a
@@ -74,33 +100,21 @@ private:
 struct SeparationStopped {};
 class SeparationWatch {
 public:
-    SeparationWatch(bool line, const std::atomic<bool>* stop) : line_(line), stop_(stop), start_(Clock::now()) {}
-    SeparationWatch(const SeparationWatch&) = delete;
-    SeparationWatch& operator=(const SeparationWatch&) = delete;
-    ~SeparationWatch() {
-        if (shown_) std::fprintf(stderr, "\r%70s\r", "");
-    }
+    SeparationWatch(bool line, const std::atomic<bool>* stop) : line_(line), stop_(stop) {}
     /// The World's callback (empty when there is nothing to watch: the solver then calls none).
     SeparationProgress callback() {
-        if (!line_ && !stop_) return {};
+        if (!line_.enabled() && !stop_) return {};
         return [this](int passes, int cap) {
             if (stop_ && stop_->load()) throw SeparationStopped{};
-            if (!line_) return;
-            const double elapsed = seconds_since(start_);
-            if (elapsed < 1.0 || elapsed - last_ < 0.25) return;
-            last_ = elapsed;
-            std::fprintf(stderr, "\rseparating overlapping circles: pass %d of at most %d, %.1f s   ", passes, cap,
-                         elapsed);
-            shown_ = true;
+            if (line_.due())
+                line_.show(fmt::format("separating overlapping circles: pass {} of at most {}, {:.1f} s", passes, cap,
+                                       line_.elapsed()));
         };
     }
 
 private:
-    bool line_;
+    StatusLine line_;
     const std::atomic<bool>* stop_;
-    Clock::time_point start_;
-    double last_ = 0.0;
-    bool shown_ = false;
 };
 
 /// Rendering for a run: the renderer and wherever its frames go, with the time each part took.
