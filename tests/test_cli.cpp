@@ -267,19 +267,28 @@ TEST_F(Cli, FramesAreByteIdenticalAcrossRunsAndLlvmpipeThreads) {
     EXPECT_GT(bytes(dir_ / "a.png").size(), 1000u);
 }
 
+// verletbox with these arguments in a child process: stdout to /dev/null, stderr to `err`.
+pid_t spawn(std::vector<std::string> args, const fs::path& err = "/dev/null") {
+    args.insert(args.begin(), VERLETBOX_EXE);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        std::freopen("/dev/null", "w", stdout);
+        std::freopen(err.c_str(), "w", stderr);
+        std::vector<char*> argv;
+        for (std::string& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(VERLETBOX_EXE, argv.data());
+        _exit(127);
+    }
+    return pid;
+}
+
 // SIGINT during a rendered run: the frame in hand is finished, every file left is a complete
 // PNG, numbered without gaps, no temporary is left, and the exit code is 130.
 TEST_F(Cli, InterruptLeavesOnlyCompleteFrames) {
     const fs::path out = dir_ / "frames";
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        std::freopen("/dev/null", "w", stdout);
-        std::freopen("/dev/null", "w", stderr);
-        const std::string scene = vbx::test::scene_path("pile_5k.toml");
-        execl(VERLETBOX_EXE, VERLETBOX_EXE, "run", scene.c_str(), "-q", "--out", out.c_str(), nullptr);
-        _exit(127);
-    }
+    const pid_t pid = spawn({"run", vbx::test::scene_path("pile_5k.toml"), "-q", "--out", out.string()});
+    ASSERT_GT(pid, 0);
     // Wait until a few frames exist, then interrupt (at most 60 s).
     for (int i = 0; i < 600 && files(out).size() < 5; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     ASSERT_EQ(kill(pid, SIGINT), 0);
@@ -310,15 +319,8 @@ TEST_F(Cli, InterruptDuringTheSeparationWritesNothing) {
     std::ofstream(scene) << "name = 'jam150'\n[world]\nwidth = 300.0\nheight = 300.0\n[time]\nfps = 60\n"
                             "substeps = 8\nduration = 1.0\n[[particles]]\nkind = 'grid'\norigin = [80.0, 80.0]\n"
                             "spacing = [0.9, 0.9]\ncount = [150, 150]\nradius = 0.5\n[collisions]\n";
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        std::freopen("/dev/null", "w", stdout);
-        std::freopen(err.c_str(), "w", stderr);
-        execl(VERLETBOX_EXE, VERLETBOX_EXE, "run", scene.c_str(), "-q", "--out", out.c_str(), "--state-csv",
-              csv.c_str(), nullptr);
-        _exit(127);
-    }
+    const pid_t pid = spawn({"run", scene.string(), "-q", "--out", out.string(), "--state-csv", csv.string()}, err);
+    ASSERT_GT(pid, 0);
     auto stderr_text = [&] {
         std::ifstream in(err);
         return std::string(std::istreambuf_iterator<char>(in), {});
@@ -335,22 +337,6 @@ TEST_F(Cli, InterruptDuringTheSeparationWritesNothing) {
     EXPECT_NE(text.find("interrupted at t = 0 s: 0 complete frame(s) written"), std::string::npos) << text;
     EXPECT_FALSE(fs::exists(csv));
     EXPECT_TRUE(files(out).empty());
-}
-
-// verletbox with these arguments in a child process, its stdout and stderr to /dev/null.
-pid_t spawn_quiet(std::vector<std::string> args) {
-    args.insert(args.begin(), VERLETBOX_EXE);
-    const pid_t pid = fork();
-    if (pid == 0) {
-        std::freopen("/dev/null", "w", stdout);
-        std::freopen("/dev/null", "w", stderr);
-        std::vector<char*> argv;
-        for (std::string& a : args) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        execv(VERLETBOX_EXE, argv.data());
-        _exit(127);
-    }
-    return pid;
 }
 
 // Every name under `dir`, recursively, that holds ".tmp." (an AtomicFile's temporary).
@@ -382,7 +368,7 @@ TEST_F(Cli, SignalsLeaveNoTemporaries) {
 
     const fs::path one = dir_ / "one";
     fs::create_directories(one);
-    pid_t pid = spawn_quiet({"frame", pile, "--time", "9", "--out", (one / "a.png").string()});
+    pid_t pid = spawn({"frame", pile, "--time", "9", "--out", (one / "a.png").string()});
     ASSERT_GT(pid, 0);
     ASSERT_TRUE(wait_for([&] { return !temporaries(one).empty(); }));
     ASSERT_EQ(kill(pid, SIGINT), 0);
@@ -391,8 +377,8 @@ TEST_F(Cli, SignalsLeaveNoTemporaries) {
 
     const fs::path two = dir_ / "two";
     fs::create_directories(two);
-    pid = spawn_quiet({"run", pile, "-q", "--out", (two / "frames").string(), "--state-csv", (two / "s.csv").string(),
-                       "--summary-json", (two / "sum.json").string()});
+    pid = spawn({"run", pile, "-q", "--out", (two / "frames").string(), "--state-csv", (two / "s.csv").string(),
+                 "--summary-json", (two / "sum.json").string()});
     ASSERT_GT(pid, 0);
     ASSERT_TRUE(wait_for([&] { return files(two / "frames").size() >= 2; }));
     ASSERT_GE(temporaries(two).size(), 2u); // the CSV's and the summary's at least
@@ -413,7 +399,7 @@ TEST_F(Cli, SignalsLeaveNoTemporaries) {
     if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) return;
     const fs::path three = dir_ / "three";
     fs::create_directories(three);
-    pid = spawn_quiet({"run", pile, "-q", "--video", (three / "v.mp4").string()});
+    pid = spawn({"run", pile, "-q", "--video", (three / "v.mp4").string()});
     ASSERT_GT(pid, 0);
     ASSERT_TRUE(wait_for([&] { return !temporaries(three).empty(); }));
     std::this_thread::sleep_for(std::chrono::milliseconds(300)); // frames on their way to ffmpeg
