@@ -235,6 +235,26 @@ TEST(HardCases, SlowJamSettlesWithTheOverRelaxedTail) {
     EXPECT_LT(world.overlap_stats().max_overlap, 1e-9);
 }
 
+// The same for Jacobi passes (mode = "jacobi"): a 50 × 50 lattice placed 10 % into itself took
+// 10,460 plain passes; over-relaxed after kSeparationPlainPasses it settles within 4,195, so
+// within 1,000 of the plain passes' count (the plain ones fail that), under 1e-9 m of overlap
+// left and at rest.
+TEST(HardCases, SlowJacobiJamSettlesWithTheOverRelaxedTail) {
+    const Scene s = load_scene_string("name = 'slow'\n[world]\nwidth = 100.0\nheight = 100.0\n[time]\nfps = 60\n"
+                                      "substeps = 8\nduration = 0.25\n[[particles]]\nkind = 'grid'\n"
+                                      "origin = [30.0, 30.0]\nspacing = [0.9, 0.9]\ncount = [50, 50]\nradius = 0.5\n"
+                                      "[collisions]\nmode = 'jacobi'\n",
+                                      "slow");
+    World world(s, 2);
+    const InitialSeparation sep = world.initial_separation();
+    EXPECT_GT(sep.passes, kSeparationPlainPasses); // the tail ran
+    EXPECT_LT(sep.passes, kSeparationPlainPasses + 1000);
+    EXPECT_LT(world.overlap_stats().max_overlap, 1e-9);
+    EXPECT_EQ(world.kinetic_energy(), 0.0);
+    world.step(s.steps());
+    EXPECT_LT(world.kinetic_energy(), 1e-12);
+}
+
 // The separation tells a progress callback after every pass (what `run` shows as its
 // "separating overlapping circles" line): passes 1, 2, … up to the count initial_separation()
 // gives, each with its cap, and the callback changes nothing (the same state, bit for bit).

@@ -77,7 +77,10 @@ inline constexpr int kMaxJammedSeparationPasses = 1024;
 /// (hard_same_point's 500 circles at one point take 2,656), so no shipped scene changes.
 inline constexpr int kSeparationPlainPasses = 4096;
 /// ω of the over-relaxed passes (see kSeparationPlainPasses): 1.9 and 1.95 settled the lattices
-/// above alike (6,132 and 4,458 passes for 80 × 80; 1.5 took 19,221, 1.8 9,028).
+/// above alike (6,132 and 4,458 passes for 80 × 80; 1.5 took 19,221, 1.8 9,028). Jacobi passes
+/// too (mode = "jacobi", each circle moved ω times its summed corrections): 50 × 50 settled in
+/// 4,195 passes against 10,460 plain, 100 × 100 in 6,534 where 20,000 plain left it spreading
+/// (ω = 1.6: 15,958).
 inline constexpr double kSeparationOverRelaxation = 1.9;
 /// The initial separation stops once no circle moves by more than this times the window's
 /// larger side in a pass: 64 ulps of a coordinate there, rounding and nothing more.

@@ -296,8 +296,8 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
                           tasks = std::min<std::size_t>(pool.threads(), std::max<std::size_t>(1, n / kChunkGrain));
         pool.run(tasks, [&](std::size_t t) {
             for (std::size_t k = t * n / tasks; k < (t + 1) * n / tasks; ++k) {
-                b.body[k].x += b.dx[k];
-                b.body[k].y += b.dy[k];
+                b.body[k].x += b.omega * b.dx[k]; // ω = 1 (every step) gives the same bits
+                b.body[k].y += b.omega * b.dy[k];
             }
         });
         if (b.walls) clamp_to_window(b, b.width, b.height, pool);

@@ -62,8 +62,9 @@ struct RelaxBodies {
     // velocity pass's walls visit only these when no contact has restitution or friction (a
     // pile's walls touch a few hundred of its circles).
     std::vector<std::uint8_t> touching_wall;
-    // The Gauss–Seidel pushes' over-relaxation: each overlap pushed omega times over. 1 in
-    // every step; the separation before the first step raises it for a jam that spreads slowly
+    // The pushes' over-relaxation: each Gauss–Seidel overlap pushed omega times over, each
+    // Jacobi circle moved omega times its summed corrections. 1 in every step; the separation
+    // before the first step raises it for a jam that spreads slowly
     // (Solver::separate_initial_overlaps).
     double omega = 1.0;
     std::size_t size() const { return body.size(); }
