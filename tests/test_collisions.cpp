@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -212,57 +213,46 @@ TEST(HardCases, JamThatCannotFitStopsSeparatingAtItsCap) {
     EXPECT_FALSE(says_capped(fits));
 }
 
-// A jam that fits but spreads slowly: a 64 × 64 lattice of r = 0.5 m placed 10 % into itself,
-// with room around it, was still spreading after the 20,000 plain passes (measured: every pass
-// moved some circle). With the over-relaxed tail after kSeparationPlainPasses it settles before
-// the cap, with under 1e-9 m of its 0.1 m overlaps left (measured 5e-11; plain passes that
-// settle a 40 × 40 lattice leave 5e-10), and it starts at rest and stays there: no push is left
-// over for the steps to turn into speed.
-TEST(HardCases, SlowJamSettlesWithTheOverRelaxedTail) {
-    const Scene s = load_scene_string("name = 'slow'\n[world]\nwidth = 120.0\nheight = 120.0\n[time]\nfps = 60\n"
-                                      "substeps = 8\nduration = 0.25\n[[particles]]\nkind = 'grid'\n"
-                                      "origin = [30.0, 30.0]\nspacing = [0.9, 0.9]\ncount = [64, 64]\nradius = 0.5\n"
-                                      "[collisions]\n",
-                                      "slow");
-    World world(s, 2);
-    const InitialSeparation sep = world.initial_separation();
-    EXPECT_FALSE(sep.stopped_at_cap) << "passes: " << sep.passes;
-    EXPECT_GT(sep.passes, kSeparationPlainPasses); // the tail ran
-    EXPECT_LT(world.overlap_stats().max_overlap, 1e-9);
-    EXPECT_EQ(world.kinetic_energy(), 0.0);
-    world.step(s.steps());
-    EXPECT_LT(world.kinetic_energy(), 1e-12) << "4,096 circles of 1 kg: under 0.02 µm/s each";
-    EXPECT_LT(world.overlap_stats().max_overlap, 1e-9);
+// An n × n lattice of r = 0.5 m placed 10 % into itself (spacing 0.9 m) from (origin, origin)
+// in a square window of side `window`, for 0.25 s at 8 substeps; `mode` the relaxation's.
+Scene lattice_jam(int n, double window, double origin, const char* mode = "gauss-seidel") {
+    std::ostringstream toml;
+    toml << "name = 'jam'\n[world]\nwidth = " << window << "\nheight = " << window
+         << "\n[time]\nfps = 60\nsubsteps = 8\nduration = 0.25\n[[particles]]\nkind = 'grid'\norigin = [" << origin
+         << ", " << origin << "]\nspacing = [0.9, 0.9]\ncount = [" << n << ", " << n
+         << "]\nradius = 0.5\n[collisions]\nmode = '" << mode << "'\n";
+    return load_scene_string(toml.str(), "jam");
 }
 
-// The same for Jacobi passes (mode = "jacobi"): a 50 × 50 lattice placed 10 % into itself took
-// 10,460 plain passes; over-relaxed after kSeparationPlainPasses it settles within 4,195, so
-// within 1,000 of the plain passes' count (the plain ones fail that), under 1e-9 m of overlap
-// left and at rest.
-TEST(HardCases, SlowJacobiJamSettlesWithTheOverRelaxedTail) {
-    const Scene s = load_scene_string("name = 'slow'\n[world]\nwidth = 100.0\nheight = 100.0\n[time]\nfps = 60\n"
-                                      "substeps = 8\nduration = 0.25\n[[particles]]\nkind = 'grid'\n"
-                                      "origin = [30.0, 30.0]\nspacing = [0.9, 0.9]\ncount = [50, 50]\nradius = 0.5\n"
-                                      "[collisions]\nmode = 'jacobi'\n",
-                                      "slow");
-    World world(s, 2);
-    const InitialSeparation sep = world.initial_separation();
-    EXPECT_GT(sep.passes, kSeparationPlainPasses); // the tail ran
-    EXPECT_LT(sep.passes, kSeparationPlainPasses + 1000);
-    EXPECT_LT(world.overlap_stats().max_overlap, 1e-9);
-    EXPECT_EQ(world.kinetic_energy(), 0.0);
-    world.step(s.steps());
-    EXPECT_LT(world.kinetic_energy(), 1e-12);
+// Jams that fit but spread slowly, with room around them. A 64 × 64 lattice was still spreading
+// after the 20,000 plain Gauss–Seidel passes (measured: every pass moved some circle); a 50 × 50
+// lattice took 10,460 plain Jacobi passes. With the over-relaxed tail after
+// kSeparationPlainPasses both settle (the Jacobi one in 4,195, so within 1,000 of the plain
+// passes' count, which the plain ones fail), with under 1e-9 m of their 0.1 m overlaps left
+// (measured 5e-11; plain passes that settle a 40 × 40 lattice leave 5e-10), and start at rest
+// and stay there: no push is left over for the steps to turn into speed.
+TEST(HardCases, SlowJamsSettleWithTheOverRelaxedTail) {
+    auto settles = [](const Scene& s, int most_passes) {
+        World world(s, 2);
+        const InitialSeparation sep = world.initial_separation();
+        EXPECT_FALSE(sep.stopped_at_cap) << "passes: " << sep.passes;
+        EXPECT_GT(sep.passes, kSeparationPlainPasses); // the tail ran
+        EXPECT_LT(sep.passes, most_passes);
+        EXPECT_LT(world.overlap_stats().max_overlap, 1e-9);
+        EXPECT_EQ(world.kinetic_energy(), 0.0);
+        world.step(s.steps());
+        EXPECT_LT(world.kinetic_energy(), 1e-12) << "thousands of circles of 1 kg: under 0.02 µm/s each";
+        EXPECT_LT(world.overlap_stats().max_overlap, 1e-9);
+    };
+    settles(lattice_jam(64, 120.0, 30.0), kMaxInitialSeparationPasses);
+    settles(lattice_jam(50, 100.0, 30.0, "jacobi"), kSeparationPlainPasses + 1000);
 }
 
 // The separation tells a progress callback after every pass (what `run` shows as its
 // "separating overlapping circles" line): passes 1, 2, … up to the count initial_separation()
 // gives, each with its cap, and the callback changes nothing (the same state, bit for bit).
 TEST(HardCases, SeparationTellsItsProgressAfterEveryPass) {
-    const Scene s = load_scene_string("name = 'told'\n[world]\nwidth = 40.0\nheight = 40.0\n[time]\nfps = 60\n"
-                                      "duration = 0.1\n[[particles]]\nkind = 'grid'\norigin = [10.0, 10.0]\n"
-                                      "spacing = [0.9, 0.9]\ncount = [20, 20]\nradius = 0.5\n[collisions]\n",
-                                      "told");
+    const Scene s = lattice_jam(20, 40.0, 10.0);
     std::vector<std::pair<int, int>> told;
     const World world(s, 2, [&](int passes, int cap) { told.emplace_back(passes, cap); });
     const InitialSeparation sep = world.initial_separation();
