@@ -212,6 +212,28 @@ TEST_F(Cli, BenchSubstepsRunsTheSceneAtThatStep) {
     EXPECT_EQ(run("bench " + scene + " --substeps 0").code, 2);
 }
 
+// bench --passes N and --velocity-sweeps N run the scene with those [collisions] keys: the
+// accuracy columns are those of the scene file written with `passes = 3` and
+// `velocity_sweeps = 1`, and they differ from the scene's own (1 pass, 2 sweeps).
+TEST_F(Cli, BenchPassesAndSweepsRunTheSceneWithThoseKeys) {
+    const std::string scene = vbx::test::scene_path("pile_400.toml");
+    std::string text = read(scene);
+    const std::size_t at = text.find("[collisions]\n");
+    ASSERT_NE(at, std::string::npos);
+    ASSERT_EQ(text.find("\npasses"), std::string::npos) << "pile_400.toml is expected to take 1 pass";
+    ASSERT_EQ(text.find("velocity_sweeps"), std::string::npos) << "and 2 velocity sweeps";
+    text.insert(at + 13, "passes = 3\nvelocity_sweeps = 1\n");
+    const fs::path keyed = dir_ / "pile_400_3x1.toml";
+    std::ofstream(keyed) << text;
+    const std::string args = " --frames 30 --threads 1";
+    const std::string flagged = bench_accuracy(scene + args + " --passes 3 --velocity-sweeps 1");
+    EXPECT_EQ(flagged, bench_accuracy(keyed.string() + args));
+    EXPECT_NE(flagged, bench_accuracy(scene + args));
+    EXPECT_EQ(run("bench " + scene + " --passes 0").code, 2);
+    EXPECT_EQ(run("bench " + scene + " --velocity-sweeps 1001").code, 2);
+    EXPECT_EQ(run("bench " + vbx::test::scene_path("pendulum_90.toml") + " --passes 2").code, 2);
+}
+
 // bench --kernels: the baseline loops give the accuracy columns of the default (the best this
 // CPU runs), and an unknown name is a bad flag.
 TEST_F(Cli, BenchKernelsChangeSpeedOnly) {

@@ -4,7 +4,8 @@
 // 2.4.1, which `verletbox bench --box2d` uses, and the two cannot share one build (both are the
 // CMake package `box2d`).
 //
-//   box2d_v3_bench [--frames N] [--threads N] [--repeat N] [--substeps N] [--vbx-substeps N] SCENE...
+//   box2d_v3_bench [--frames N] [--threads N] [--repeat N] [--substeps N] [--vbx-substeps N]
+//                  [--vbx-passes N] [--vbx-velocity-sweeps N] SCENE...
 //
 // Each repeat runs verletbox, then Box2D v3, on each scene (interleaved, so that a noisy spell of
 // a shared machine hits both); one CSV row per run on stdout, and the median ratio per scene on
@@ -15,7 +16,9 @@
 // are measured by verletbox's own overlap statistics on both engines' states; the settled energy is the mean
 // kinetic energy over the last second of the run, per circle. verletbox runs the scene's
 // substeps, or `--vbx-substeps` over the same frames (Scene::set_substeps), so that both engines
-// can also be timed at one step count.
+// can also be timed at one step count; `--vbx-passes` and `--vbx-velocity-sweeps` set its
+// [collisions] `passes` and `velocity_sweeps` instead of the scene's (`verletbox bench` has the
+// same three flags).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -163,23 +166,26 @@ double median(std::vector<double> v) {
 int usage() {
     std::fprintf(stderr,
                  "usage: box2d_v3_bench [--frames N] [--threads N] [--repeat N] [--substeps N] [--vbx-substeps N] "
-                 "SCENE...\n");
+                 "[--vbx-passes N] [--vbx-velocity-sweeps N] SCENE...\n");
     return 2;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-    int frames = 600, threads = 1, repeat = 3, substeps = 4, vbx_substeps = 0; // 0: the scene's
+    int frames = 600, threads = 1, repeat = 3, substeps = 4;
+    int vbx_substeps = 0, vbx_passes = 0, vbx_sweeps = 0; // 0: the scene's
     std::vector<std::string> scenes;
     for (int a = 1; a < argc; ++a) {
         const std::string arg = argv[a];
-        int* target = arg == "--frames"         ? &frames
-                      : arg == "--threads"      ? &threads
-                      : arg == "--repeat"       ? &repeat
-                      : arg == "--substeps"     ? &substeps
-                      : arg == "--vbx-substeps" ? &vbx_substeps
-                                                : nullptr;
+        int* target = arg == "--frames"                ? &frames
+                      : arg == "--threads"             ? &threads
+                      : arg == "--repeat"              ? &repeat
+                      : arg == "--substeps"            ? &substeps
+                      : arg == "--vbx-substeps"        ? &vbx_substeps
+                      : arg == "--vbx-passes"          ? &vbx_passes
+                      : arg == "--vbx-velocity-sweeps" ? &vbx_sweeps
+                                                       : nullptr;
         if (target) {
             if (a + 1 == argc) return usage();
             char* end = nullptr;
@@ -208,6 +214,8 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "%s: no [collisions]: nothing to compare\n", file.c_str());
             return 2;
         }
+        if (vbx_passes > 0) s.collisions->passes = vbx_passes;
+        if (vbx_sweeps > 0) s.collisions->velocity_sweeps = vbx_sweeps;
         const std::string name = file.substr(file.find_last_of('/') + 1);
         std::vector<double> ratio;
         for (int r = 0; r < repeat; ++r) {

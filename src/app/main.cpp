@@ -281,6 +281,8 @@ struct BenchArgs {
     bool box2d = false;
     std::optional<vbx::Kernels> kernels; // default: the best this CPU runs
     std::optional<int> substeps;         // default: the scene's
+    std::optional<int> passes;           // default: the scene's [collisions] passes
+    std::optional<int> velocity_sweeps;  // default: the scene's [collisions] velocity_sweeps
 };
 
 int bench(const BenchArgs& args) {
@@ -290,6 +292,15 @@ int bench(const BenchArgs& args) {
         fmt::print(stderr, "{}: bench runs particle scenes; a pendulum scene has no world to time\n", args.scene);
         return kExitScene;
     }
+    if ((args.passes || args.velocity_sweeps) && !scene.collisions) {
+        fmt::print(stderr,
+                   "{}: --passes and --velocity-sweeps set [collisions] keys, and the scene has no "
+                   "[collisions]\n",
+                   args.scene);
+        return kExitScene;
+    }
+    if (args.passes) scene.collisions->passes = *args.passes;
+    if (args.velocity_sweeps) scene.collisions->velocity_sweeps = *args.velocity_sweeps;
     std::vector<unsigned> counts = args.threads;
     if (counts.empty()) counts.push_back(vbx::ThreadPool::hardware_threads());
     if (args.kernels) {
@@ -517,6 +528,16 @@ int main(int argc, char** argv) {
                      "Steps a frame instead of the scene's (1-10000, as the scene key), over the same frames "
                      "(h = frame interval / N)")
         ->check(CLI::Range(1, 10000))
+        ->option_text("N");
+    bench_cmd
+        ->add_option("--passes", bench_args.passes,
+                     "Relaxation passes a step instead of the scene's [collisions] passes (1-1000, as the key)")
+        ->check(CLI::Range(1, 1000))
+        ->option_text("N");
+    bench_cmd
+        ->add_option("--velocity-sweeps", bench_args.velocity_sweeps,
+                     "Velocity sweeps a step instead of the scene's [collisions] velocity_sweeps (1-1000, as the key)")
+        ->check(CLI::Range(1, 1000))
         ->option_text("N");
     {
         std::map<std::string, vbx::Kernels> names;
