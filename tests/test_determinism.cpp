@@ -54,8 +54,8 @@ const Case kCases[] = {
     {"pile_5k_warm", "pile_5k.toml", 1.5, warm, "a803675f9dc287e9"},
     {"pile_5k_rough_warm", "pile_5k.toml", 1.5, rough_warm, "c4c85a9a21f9cc7b"},
     // Warm-started on a hard case (500 circles from one point) and among static circles.
-    {"hard_same_point_warm", "hard_same_point.toml", 1.0, warm, "7d7012064947a29c"},
-    {"hourglass_warm", "hourglass.toml", 2.0, warm, "e64b09ce3cdfe001"},
+    {"hard_same_point_warm", "hard_same_point.toml", 1.0, warm, "70ba373edbd42c83"},
+    {"hourglass_warm", "hourglass.toml", 2.0, warm, "43f68425001ca591"},
 };
 
 // Printed by its name (gtest would print the bytes of the struct).

@@ -463,8 +463,10 @@ TEST(Relax, GaussSeidelClampsEveryCircleAsItGoes) {
 // pass visits it: here a jittered hexagonal pile, its circles overlapping by up to 2 % of the
 // radii, moving at up to 1 m/s, some outside the floor, on 1 and 3 threads, with and without
 // restitution and friction.
-TEST(Contact, ListedPairsGiveTheGridWalksResult) {
-    Rng rng(21);
+// A hexagonal pile of 38 × 30 circles of radius about r = 0.5 in a 40 × 30 window with walls,
+// each centre jittered by up to `jitter`, radii within 1 %, weights 1/m for m in [0.5, 2]; the
+// bottom row's jitter takes some below the floor.
+RelaxBodies jittered_pile(Rng& rng, double jitter) {
     RelaxBodies pile;
     pile.walls = true;
     pile.width = 40.0;
@@ -473,10 +475,17 @@ TEST(Contact, ListedPairsGiveTheGridWalksResult) {
     for (int y = 0; y < 30; ++y)
         for (int x = 0; x < 38; ++x) {
             const double cx = 0.5 + r * (y % 2) + 2.0 * r * x, cy = 0.45 + row * y;
-            pile.body.push_back({cx + rng.uniform(-0.01, 0.01), cy + rng.uniform(-0.01, 0.01),
+            pile.body.push_back({cx + rng.uniform(-jitter, jitter), cy + rng.uniform(-jitter, jitter),
                                  r * rng.uniform(0.99, 1.01), 1.0 / rng.uniform(0.5, 2.0)});
             pile.id.push_back(static_cast<std::uint32_t>(pile.id.size()));
         }
+    return pile;
+}
+
+TEST(Contact, ListedPairsGiveTheGridWalksResult) {
+    Rng rng(21);
+    const RelaxBodies pile = jittered_pile(rng, 0.01);
+    const double r = 0.5;
     const std::size_t n = pile.size();
     UniformGrid grid;
     const RelaxBodies sorted = in_grid_order(pile, grid, 2.0 * 1.01 * r);
@@ -527,6 +536,47 @@ TEST(Contact, ListedPairsGiveTheGridWalksResult) {
                 ASSERT_EQ(list.m[k].vx, walk.m[k].vx) << "material " << with_material << ", body " << k;
                 ASSERT_EQ(list.m[k].vy, walk.m[k].vy) << "material " << with_material << ", body " << k;
             }
+        }
+    }
+}
+
+// A step's later Gauss–Seidel passes run over the pairs its first pass listed
+// (relax_pass_listed), and give the grid walk's result bit for bit, circles and wall flags,
+// when no pair closes by more than kContactListMargin of its radii after the first pass visits
+// it: here the jittered pile with centres up to 4 % of a radius off, its circles overlapping by
+// up to 8 % of the radii, three passes as a step runs them, on 1 and 3 threads.
+TEST(Relax, LaterPassesOverTheListGiveTheGridWalksResult) {
+    Rng rng(23);
+    const RelaxBodies pile = jittered_pile(rng, 0.02);
+    UniformGrid grid;
+    RelaxBodies sorted = in_grid_order(pile, grid, 2.0 * 1.01 * 0.5);
+    sorted.walls = true, sorted.width = pile.width, sorted.height = pile.height;
+    auto run = [&](bool listed, unsigned threads, int passes) {
+        ThreadPool pool(threads);
+        RelaxBodies b = sorted;
+        ContactLists lists;
+        for (int pass = 0; pass < passes; ++pass) {
+            if (listed && pass > 0)
+                relax_pass_listed(b, lists, pool);
+            else
+                relax_pass(RelaxMode::gauss_seidel, grid, b, pool, listed ? &lists : nullptr);
+        }
+        return b;
+    };
+    const RelaxBodies walk = run(false, 1, 3), first = run(false, 1, 1);
+    std::size_t moved_later = 0, at_wall = 0;
+    for (std::size_t k = 0; k < walk.size(); ++k) {
+        moved_later += walk.body[k].x != first.body[k].x || walk.body[k].y != first.body[k].y;
+        at_wall += walk.touching_wall[k];
+    }
+    EXPECT_GT(moved_later, walk.size() / 4); // a real test: the later passes move circles
+    EXPECT_GT(at_wall, 38u);                 // and the floor holds its row
+    for (unsigned threads : {1u, 3u}) {
+        const RelaxBodies list = run(true, threads, 3);
+        for (std::size_t k = 0; k < walk.size(); ++k) {
+            ASSERT_EQ(list.body[k].x, walk.body[k].x) << threads << " threads, body " << k;
+            ASSERT_EQ(list.body[k].y, walk.body[k].y) << threads << " threads, body " << k;
+            ASSERT_EQ(list.touching_wall[k], walk.touching_wall[k]) << threads << " threads, body " << k;
         }
     }
 }

@@ -75,7 +75,7 @@ struct ContactParams {
 /// The velocity pass over the contacts the grid finds (bodies and motion in the grid's order),
 /// walls first and last when b.walls is set (a bounce off a wall, and friction, also move circles).
 /// Deterministic for any thread count, in the Gauss–Seidel relaxation's order (even rows, then
-/// odd rows). With `listed`, the pairs the last Gauss–Seidel pass listed are the candidates
+/// odd rows). With `listed`, the pairs the step's first Gauss–Seidel pass listed are the candidates
 /// (the same order; see kContactListMargin); without, the grid is walked again.
 /// With p.sweeps > 1 the normal velocities of the contacts that did not bounce are solved
 /// again, p.sweeps − 1 more times, in the same order, before the bounces are settled.

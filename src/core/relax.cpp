@@ -366,6 +366,48 @@ void relax_pass(RelaxMode mode, const UniformGrid& g, RelaxBodies& b, ThreadPool
     if (b.walls && g.ny() == 1) clamp_rows(g, b, 0, 1); // one row: no odd row clamped it
 }
 
+void relax_pass_listed(RelaxBodies& b, const ContactLists& listed, ThreadPool& pool) {
+    for (int parity = 0; parity < 2; ++parity) {
+        const std::vector<std::vector<BodyPair>>& lists = listed.parity[parity];
+        pool.run(lists.size(), [&](std::size_t t) {
+            with_kernels([&] {
+                const std::vector<BodyPair>& list = lists[t];
+                if (list.empty()) return;
+                // A run of pairs with one first circle holds its centre in registers, as
+                // gauss_seidel_row does (no pair's second circle is its first). Loading and
+                // storing it at every pair instead: 1.03-1.06x the time (pile_20k at 2 substeps
+                // x 3 passes, 300 frames, 1 thread, 3 alternating runs).
+                std::uint32_t i = list[0].i;
+                Body* p = &b.body[i];
+                double px = p->x, py = p->y;
+                for (const BodyPair& k : list) {
+                    if (k.i != i) {
+                        p->x = px, p->y = py;
+                        i = k.i;
+                        p = &b.body[i];
+                        px = p->x, py = p->y;
+                    }
+                    Body& q = b.body[k.j];
+                    const double ex = q.x - px, ey = q.y - py, reach = p->r + q.r;
+                    if (!(ex * ex + ey * ey < reach * reach)) continue; // as gauss_seidel_row's visit
+                    double dx, dy, f;
+                    if (!masked_factor(px, py, p->r, p->w, q, dx, dy, f)) [[unlikely]] { // coincident
+                        p->x = px, p->y = py;
+                        push_pair(b, k.i, k.j);
+                        px = p->x, py = p->y;
+                        continue;
+                    }
+                    apply_pair(b, *p, px, py, q, dx, dy, f);
+                }
+                p->x = px, p->y = py;
+            });
+        });
+    }
+    // The pushes stop at the walls (apply_pair), so this moves no circle that the last clamp
+    // left inside; it flags those a push left touching a wall, as the grid pass's clamp does.
+    if (b.walls) clamp_to_window(b, b.width, b.height, pool);
+}
+
 void relax_pass_all_pairs(RelaxMode mode, RelaxBodies& b) {
     const std::size_t n = b.size();
     if (mode == RelaxMode::gauss_seidel) {

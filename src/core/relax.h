@@ -139,6 +139,14 @@ void coincident_direction(std::uint32_t lo, std::uint32_t hi, double& ux, double
 void relax_pass(RelaxMode mode, const UniformGrid& grid, RelaxBodies& b, ThreadPool& pool,
                 ContactLists* listed = nullptr);
 
+/// A Gauss–Seidel pass over the pairs a listing relax_pass left in `listed`, in their order,
+/// each corrected as that pass corrects it, then the clamp. The list holds every pair the grid
+/// pass would find overlapping unless the pair has closed by more than kContactListMargin of
+/// its radii since it was listed; then the two passes give the same bits. Rows of one parity
+/// share no circle, so each list runs on its own task and the result does not depend on the
+/// thread count. Plain pushes only (RelaxBodies::omega = 1, as in every step).
+void relax_pass_listed(RelaxBodies& b, const ContactLists& listed, ThreadPool& pool);
+
 /// The O(N²) oracle: the same pass over all pairs i < j in index order.
 void relax_pass_all_pairs(RelaxMode mode, RelaxBodies& b);
 

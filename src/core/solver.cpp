@@ -236,13 +236,19 @@ void Solver::resolve_collisions() {
 void Solver::relax_and_clamp(int passes) {
     const CollisionDef& c = *collisions_;
     const bool grid = c.circles && c.broad_phase == BroadPhase::grid;
-    // The last Gauss–Seidel pass lists the pairs near contact for the velocity pass.
+    // The first Gauss–Seidel pass walks the grid and lists the pairs near contact; the later
+    // passes and the velocity pass solve only those (kContactListMargin). Within a step only the
+    // passes' own pushes move the circles, so a later pass misses a pair only if the pushes
+    // close it by a tenth of its radii, and the next step's walk meets it. On pile_20k at
+    // 2 substeps x 3 passes the later passes take 0.56x the time of a walk each
+    // (docs/performance.md "Later passes over the list").
     contacts_listed_ = grid && c.mode == RelaxMode::gauss_seidel && c.response == ContactResponse::velocity;
     for (int pass = 0; pass < passes; ++pass) {
         if (c.circles) {
-            if (grid)
-                relax_pass(c.mode, grid_, bodies_, *pool_,
-                           contacts_listed_ && pass + 1 == passes ? &contacts_ : nullptr);
+            if (contacts_listed_ && pass > 0)
+                relax_pass_listed(bodies_, contacts_, *pool_);
+            else if (grid)
+                relax_pass(c.mode, grid_, bodies_, *pool_, contacts_listed_ ? &contacts_ : nullptr);
             else
                 relax_pass_all_pairs(c.mode, bodies_);
         }
