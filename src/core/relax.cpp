@@ -187,6 +187,27 @@ void jacobi_rows(const UniformGrid& g, RelaxBodies& b, int row0, int row1) {
     }
 }
 
+// One pair of a Gauss–Seidel pass: circle i (p, whose centre the caller holds in (px, py),
+// radius pr, weight pw) and circle j (q), e2 = ‖q − (px, py)‖², reach = pr + q.r; corrected if
+// they overlap. A miss leaves the chain of dependent pairs (the mask of masked_factor would
+// keep it in it); measured 40 against 65 ns per circle per pass on a settled pile.
+// kOverRelax: the push RelaxBodies::omega times over (the separation before the first step);
+// its own instance, so that a step's chain of pairs holds no multiply for it.
+template <bool kOverRelax = false>
+inline void gauss_seidel_pair(RelaxBodies& b, std::size_t i, Body& p, double& px, double& py, double pr, double pw,
+                              std::size_t j, Body& q, double e2, double reach) {
+    if (!(e2 < reach * reach)) return;
+    double dx, dy, f;
+    if (!masked_factor(px, py, pr, pw, q, dx, dy, f)) [[unlikely]] { // coincident: the exact path
+        p.x = px, p.y = py;
+        push_pair(b, i, j);
+        px = p.x, py = p.y;
+        return;
+    }
+    if constexpr (kOverRelax) f *= b.omega;
+    apply_pair(b, p, px, py, q, dx, dy, f);
+}
+
 // Gauss–Seidel over one row: each pair once, the cell's own pairs then the forward
 // neighbours (x+1, y), (x-1, y+1), (x, y+1), (x+1, y+1). Touches rows y and y+1 only.
 // Both circles of a pair move at once, so the next pair sees where they went: in a dense
@@ -198,8 +219,6 @@ void jacobi_rows(const UniformGrid& g, RelaxBodies& b, int row0, int row1) {
 // candidates, so that every candidate is written and the count steps by the test, with no
 // branch and no capacity check on the chain of pairs (against a push_back, medians of 8
 // alternating runs of pile_20k, 200 frames, 1 thread: 0.96x the time).
-// kOverRelax: each push RelaxBodies::omega times over (the separation before the first step);
-// its own instance, so that a step's chain of pairs holds no multiply for it.
 template <bool kList, bool kOverRelax = false>
 void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<BodyPair>* listed, std::size_t* count) {
     const auto start = g.cell_start();
@@ -226,18 +245,7 @@ void gauss_seidel_row(const UniformGrid& g, RelaxBodies& b, int cy, std::vector<
                     out[n] = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)};
                     n += e2 < near * near;
                 }
-                // A miss leaves the chain of dependent pairs (the mask below would keep it in
-                // it); measured 40 against 65 ns per circle per pass on a settled pile.
-                if (!(e2 < reach * reach)) return;
-                double dx, dy, f;
-                if (!masked_factor(px, py, pr, pw, q, dx, dy, f)) [[unlikely]] { // coincident: the exact path
-                    p.x = px, p.y = py;
-                    push_pair(b, i, j);
-                    px = p.x, py = p.y;
-                    return;
-                }
-                if constexpr (kOverRelax) f *= b.omega;
-                apply_pair(b, p, px, py, q, dx, dy, f);
+                gauss_seidel_pair<kOverRelax>(b, i, p, px, py, pr, pw, j, q, e2, reach);
             };
             // The rest of this cell and the next one in the row are contiguous.
             const std::size_t same_hi = start[c + (cx + 1 < nx ? 2 : 1)];
@@ -379,25 +387,17 @@ void relax_pass_listed(RelaxBodies& b, const ContactLists& listed, ThreadPool& p
                 // x 3 passes, 300 frames, 1 thread, 3 alternating runs).
                 std::uint32_t i = list[0].i;
                 Body* p = &b.body[i];
-                double px = p->x, py = p->y;
+                double px = p->x, py = p->y, pr = p->r, pw = p->w;
                 for (const BodyPair& k : list) {
                     if (k.i != i) {
                         p->x = px, p->y = py;
                         i = k.i;
                         p = &b.body[i];
-                        px = p->x, py = p->y;
+                        px = p->x, py = p->y, pr = p->r, pw = p->w;
                     }
                     Body& q = b.body[k.j];
-                    const double ex = q.x - px, ey = q.y - py, reach = p->r + q.r;
-                    if (!(ex * ex + ey * ey < reach * reach)) continue; // as gauss_seidel_row's visit
-                    double dx, dy, f;
-                    if (!masked_factor(px, py, p->r, p->w, q, dx, dy, f)) [[unlikely]] { // coincident
-                        p->x = px, p->y = py;
-                        push_pair(b, k.i, k.j);
-                        px = p->x, py = p->y;
-                        continue;
-                    }
-                    apply_pair(b, *p, px, py, q, dx, dy, f);
+                    const double ex = q.x - px, ey = q.y - py;
+                    gauss_seidel_pair(b, i, *p, px, py, pr, pw, k.j, q, ex * ex + ey * ey, pr + q.r);
                 }
                 p->x = px, p->y = py;
             });
