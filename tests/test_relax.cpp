@@ -408,6 +408,47 @@ TEST(Grid, RelaxationAgreesWithAllPairsOracle) {
     EXPECT_LT(total_overlap(all_gs), 0.05 * before);
 }
 
+// The Gauss–Seidel pass's pair arithmetic (gauss_seidel_pair, whose factors are products
+// worked out beside the chain where 1/(w₁ + w₂) is exact) gives the bits of the correction as
+// docs/physics.md writes it, f = (1 − reach/‖d‖)/(w₁ + w₂), c₁ += w₁ f d, c₂ −= w₂ f d, with
+// reach/‖d‖ = √d² · (reach/d²) and, where 1/(w₁ + w₂) is exact, f = (1 − reach/‖d‖) · 1/(w₁ + w₂):
+// 20,000 random pairs, overlapping or not, with weights of powers of two, other weights and
+// static circles.
+TEST(Relax, PairArithmeticGivesTheCorrectionsBits) {
+    Rng rng(29);
+    const double weights[] = {1.0, 1.0, 1.0, 0.5, 2.0, 0.25, 0.0, 1.0 / 3.0, 0.7};
+    std::size_t moved = 0;
+    for (int k = 0; k < 20000; ++k) {
+        const double r1 = rng.uniform(0.2, 0.6), r2 = rng.uniform(0.2, 0.6), gap = rng.uniform(0.0, 1.05);
+        const double angle = rng.uniform(0.0, 6.283185307179586), x = rng.uniform(1.0, 3.0), y = rng.uniform(1.0, 3.0);
+        const double d = gap * (r1 + r2);
+        RelaxBodies pair;
+        pair.body.push_back({x, y, r1, weights[rng.next_u64() % 9]});
+        pair.body.push_back({x + d * std::cos(angle), y + d * std::sin(angle), r2, weights[rng.next_u64() % 9]});
+        pair.id = {0, 1};
+        UniformGrid grid;
+        RelaxBodies walk = in_grid_order(pair, grid, 1.2);
+        RelaxBodies expected = walk;
+        Body &p = expected.body[0], &q = expected.body[1];
+        const double dx = q.x - p.x, dy = q.y - p.y, d2 = dx * dx + dy * dy, reach = p.r + q.r, wsum = p.w + q.w;
+        if (d2 < reach * reach && wsum > 0.0) {
+            const double share = 1.0 - std::sqrt(d2) * (reach / d2);
+            double inv, f;
+            f = exact_reciprocal(wsum, inv) ? share * inv : share / wsum;
+            const double mp = p.w * f, mq = -q.w * f;
+            p.x += mp * dx, p.y += mp * dy, q.x += mq * dx, q.y += mq * dy;
+        }
+        ThreadPool pool(1);
+        relax_pass(RelaxMode::gauss_seidel, grid, walk, pool);
+        for (std::size_t c = 0; c < 2; ++c) {
+            ASSERT_EQ(walk.body[c].x, expected.body[c].x) << "pair " << k;
+            ASSERT_EQ(walk.body[c].y, expected.body[c].y) << "pair " << k;
+        }
+        moved += walk.body[0].x != pair.body[walk.id[0]].x;
+    }
+    EXPECT_GT(moved, 10000u); // a real test: most pairs overlapped and moved
+}
+
 // The same pass on 1, 2 and 3 threads gives bit-identical circles.
 TEST(Relax, ThreadCountDoesNotChangeResults) {
     const RelaxBodies b = random_bodies(5000, 11, 40.0, 0.25, 0.5);

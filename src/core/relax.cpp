@@ -77,8 +77,8 @@ inline bool inside_window(const RelaxBodies& b, const Body& c) { return inside_w
 // ms/frame).
 // p's centre is (x, y): p.x and p.y themselves, or a copy the caller holds in registers
 // (gauss_seidel_row), stored into p only for the walls' rare path and loaded back after it.
-inline void apply_pair(RelaxBodies& b, Body& p, double& x, double& y, Body& q, double dx, double dy, double f) {
-    const double px = p.w * f * dx, py = p.w * f * dy, qx = -q.w * f * dx, qy = -q.w * f * dy;
+inline void apply_moves(RelaxBodies& b, Body& p, double& x, double& y, Body& q, double px, double py, double qx,
+                        double qy) {
     x += px;
     y += py;
     q.x += qx;
@@ -89,6 +89,9 @@ inline void apply_pair(RelaxBodies& b, Body& p, double& x, double& y, Body& q, d
         stop_at_walls(b, q, p, qx, qy);
         x = p.x, y = p.y;
     }
+}
+inline void apply_pair(RelaxBodies& b, Body& p, double& x, double& y, Body& q, double dx, double dy, double f) {
+    apply_moves(b, p, x, y, q, p.w * f * dx, p.w * f * dy, -q.w * f * dx, -q.w * f * dy);
 }
 
 inline void push_pair(RelaxBodies& b, std::size_t i, std::size_t j) {
@@ -198,6 +201,23 @@ inline void gauss_seidel_pair(RelaxBodies& b, std::size_t i, Body& p, double& px
                               std::size_t j, Body& q, double e2, double reach) {
     if (!(e2 < reach * reach)) return;
     double dx, dy, f;
+    if constexpr (!kOverRelax) {
+        // The pair overlaps, so masked_factor's mask is 1 wherever it can move; and where
+        // 1/(w₁ + w₂) is exact, w₁/(w₁ + w₂) and w₂/(w₁ + w₂) are exact too. Each circle's
+        // factor is then one product, worked out beside the chain: the same bits as
+        // apply_pair's w · (mask · share · 1/(w₁ + w₂)), with two multiplies fewer on the chain
+        // of dependent pairs (pile_20k, 300 frames, 1 thread, 3 alternating runs: 0.97x the
+        // time at the scene's 8 x 1, 0.955x at 2 substeps x 3 passes; writing the equal
+        // split's push as s · (½d) on top of this: 0.985x and 0.973x).
+        const double wsum = pw + q.w;
+        double inv;
+        if (e2 != 0.0 && wsum > 0.0 && exact_reciprocal(wsum, inv)) [[likely]] {
+            dx = q.x - px, dy = q.y - py;
+            const double share = 1.0 - std::sqrt(e2) * (reach / e2), fp = share * (pw * inv), fq = share * (-q.w * inv);
+            apply_moves(b, p, px, py, q, fp * dx, fp * dy, fq * dx, fq * dy);
+            return;
+        }
+    }
     if (!masked_factor(px, py, pr, pw, q, dx, dy, f)) [[unlikely]] { // coincident: the exact path
         p.x = px, p.y = py;
         push_pair(b, i, j);
