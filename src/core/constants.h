@@ -20,12 +20,13 @@ inline constexpr double kContactTolerance = 1e-3;
 /// (r₁ + r₂)(1 + kContactTolerance + kContactListMargin); the step's later passes and its
 /// velocity pass test only these, at the positions they meet, instead of walking the grid
 /// again. A pair is missed only if it closes by more than the margin after the first pass
-/// visited it, and it is then met in the next step. That takes pushes of a tenth of the radii: pile_5k has none in 10
-/// s; pile_100k misses 16 pairs in its 4,800 steps, in the steps where its landing pile holds overlaps of up to 0.22 m
-/// (44 % of a radius). With this margin the velocity pass's result is the grid walk's, bit for bit, on every shipped
-/// scene but pile_100k and hard_huge_circle (circles that cannot fit in their window), and a pile's lists hold few
-/// pairs besides its contacts. Against the walk, medians of 8 alternating runs of 200 frames: pile_20k 0.91x the time
-/// at 1 and at 2 threads; pile_100k (60 frames, 2 threads, 4 runs) 0.81x.
+/// visited it, and it is then met in the next step. That takes pushes of a tenth of the radii:
+/// pile_5k has none in 10 s; pile_100k misses 16 pairs in its 4,800 steps, in the steps where
+/// its landing pile holds overlaps of up to 0.22 m (44 % of a radius). With this margin the
+/// velocity pass's result is the grid walk's, bit for bit, on every shipped scene but pile_100k
+/// and hard_huge_circle (circles that cannot fit in their window), and a pile's lists hold few
+/// pairs besides its contacts. Against the walk, medians of 8 alternating runs of 200 frames:
+/// pile_20k 0.91x the time at 1 and at 2 threads; pile_100k (60 frames, 2 threads, 4 runs) 0.81x.
 inline constexpr double kContactListMargin = 0.1;
 
 /// The impulse pass (impulse.h) sweeps its contacts once a step, warm-started from the last

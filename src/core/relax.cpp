@@ -423,8 +423,9 @@ void relax_pass_listed(RelaxBodies& b, const ContactLists& listed, ThreadPool& p
             });
         });
     }
-    // The pushes stop at the walls (apply_pair), so this moves no circle that the last clamp
-    // left inside; it flags those a push left touching a wall, as the grid pass's clamp does.
+    // The clamp the grid pass ends with (it clamps its odd rows as it goes). The pushes stop at
+    // the walls (apply_pair), so it rarely moves a circle, but it also flags those left
+    // touching a wall for the velocity pass.
     if (b.walls) clamp_to_window(b, b.width, b.height, pool);
 }
 

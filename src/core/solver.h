@@ -155,7 +155,7 @@ private:
     static constexpr std::uint64_t kNoSort = ~std::uint64_t{0};
     std::uint64_t gathered_sorts_ = kNoSort; // grid_.sorts() when resolve_collisions last gathered
     RelaxBodies bodies_;
-    ContactLists contacts_; // the later passes and the velocity pass: the pairs the first Gauss–Seidel pass listed
+    ContactLists contacts_;             // later passes, velocity pass: the first pass's pairs
     bool contacts_listed_ = false;      // this step's relaxation filled contacts_
     std::vector<Motion> motion_;        // velocity pass: per body in grid order
     std::vector<double> start_;         // velocity pass: centres before the position passes, grid order
