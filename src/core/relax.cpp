@@ -102,6 +102,11 @@ inline void push_pair(RelaxBodies& b, std::size_t i, std::size_t j) {
     apply_pair(b, p, p.x, p.y, b.body[j], dx, dy, f);
 }
 
+// The share of an overlapping pair's separation still to close, 1 − reach/‖d‖, with
+// reach/‖d‖ = √d² · (reach/d²): the square root and the division run side by side rather than
+// one after the other (Gauss–Seidel is a chain of dependent pairs, so latency is its speed).
+inline double overlap_share(double d2, double reach) { return 1.0 - std::sqrt(d2) * (reach / d2); }
+
 // The masked form of `correction` for the hot loops: the same f where the pair overlaps and can
 // move, 0 elsewhere, with no branch on the outcome (in a dense pile it is a coin flip).
 // Coincident centres (d = 0) return false; the caller takes the exact path for them.
@@ -115,11 +120,8 @@ inline bool masked_factor(double px, double py, double pr, double pw, const Body
         return false;
     const double reach = pr + q.r, wsum = pw + q.w;
     const double hit = static_cast<double>((d2 < reach * reach) & (wsum > 0.0));
-    // f = (‖d‖ - reach) / (‖d‖ wsum) = (1 - reach/‖d‖) / wsum, with reach/‖d‖ = √d² · (reach/d²):
-    // the square root and the division then run side by side rather than one after the other
-    // (Gauss–Seidel is a chain of dependent pairs, so latency is its speed).
-    const double reach_over_dist = std::sqrt(d2) * (reach / d2);
-    const double ws = wsum > 0.0 ? wsum : 1.0, share = hit * (1.0 - reach_over_dist);
+    // f = (‖d‖ - reach) / (‖d‖ wsum) = (1 - reach/‖d‖) / wsum (overlap_share).
+    const double ws = wsum > 0.0 ? wsum : 1.0, share = hit * overlap_share(d2, reach);
     // The last division is on the chain too. Where 1/ws is exact (ws a power of two: 2 for two
     // circles of weight 1, as in every pile of unit masses or with the equal split), a multiply
     // by it gives the same bits with a multiply's latency.
@@ -213,7 +215,7 @@ inline void gauss_seidel_pair(RelaxBodies& b, std::size_t i, Body& p, double& px
         double inv;
         if (e2 != 0.0 && wsum > 0.0 && exact_reciprocal(wsum, inv)) [[likely]] {
             dx = q.x - px, dy = q.y - py;
-            const double share = 1.0 - std::sqrt(e2) * (reach / e2), fp = share * (pw * inv), fq = share * (-q.w * inv);
+            const double share = overlap_share(e2, reach), fp = share * (pw * inv), fq = share * (-q.w * inv);
             apply_moves(b, p, px, py, q, fp * dx, fp * dy, fq * dx, fq * dy);
             return;
         }
